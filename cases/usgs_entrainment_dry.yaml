@@ -8,7 +8,7 @@ name: usgs_entrainment_dry
 description: USGS flume, 6 m^3 release over a dry bed
 dimension: 2
 dp: 0.1                                  # validated at 0.1 (2-D); docs/validation.md
-domain: {min: [-6.0, -1.2, -1.0], max: [100.0, 1.2, 9.0]}
+domain: {min: [-6.0, -1.8, -1.0], max: [100.0, 1.8, 10.5]}
 gravity: [5.0525, 0.0, -8.4088]          # 9.81 (sin 31, 0, -cos 31)
 materials:
   debris:                                # SGM: Table 1's debris, recalibrated (docs/validation.md)

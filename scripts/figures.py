@@ -1,0 +1,161 @@
+"""Plots for docs/validation.md from the runs of scripts/make_figures.sh.
+
+    python3 scripts/figures.py {dam_break|static_bed|fronts|sweep} RUNS FIGS [DP]
+    pvpython scripts/figures.py {poiseuille|slump} RUNS FIGS     (reads particles)
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.path.join(HERE, "..", "tests", "data")
+
+
+def diagnostics(run):
+    rows = list(csv.DictReader(open(os.path.join(run, "diagnostics.csv"))))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print("wrote " + path)
+
+
+def last_particles(run):
+    from paraview import servermanager
+    from paraview.simple import OpenDataFile, UpdatePipeline
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = OpenDataFile(os.path.join(run, "particles.pvd"))
+    t = reader.TimestepValues[-1]
+    UpdatePipeline(time=t, proxy=reader)
+    d = servermanager.Fetch(reader)
+    arrays = {n: vtk_to_numpy(d.GetPointData().GetArray(n)) for n in ("velocity", "state")}
+    return vtk_to_numpy(d.GetPoints().GetData()), arrays, t
+
+
+def dam_break(runs, figs):
+    L, g = 0.146, 9.81
+    ts = math.sqrt(2 * g / L)
+    data = [l.split(",") for l in open(os.path.join(DATA, "koshizuka_oka_1996_front.csv"))
+            if l.startswith("ko1996")]
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    ax.plot([float(d[1]) for d in data], [float(d[2]) for d in data], "ko", label="Koshizuka & Oka (1996)")
+    for n in (20, 40, 80):
+        d = diagnostics(os.path.join(runs, "dam_break_L%d" % n))
+        dp = L / n
+        ax.plot([t * ts for t in d["time"]], [(x + dp / 2) / L for x in d["front_x"]], label="SPH, dp = L/%d" % n)
+    ax.set_xlabel("T = t sqrt(2g/L)")
+    ax.set_ylabel("Z = front / L")
+    ax.set_xlim(0, 3.2)
+    ax.set_ylim(1, 4.1)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, os.path.join(figs, "dam_break_front.png"))
+
+
+def poiseuille(runs, figs):
+    G, H, K, TY = 800.0, 0.5, 100.0, 80.0
+
+    def bingham(z):
+        a = max(abs(z), TY / G)
+        return G / (2 * K) * (H * H - a * a) - TY / K * (H - a)
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    zs = [-H + 2 * H * k / 400 for k in range(401)]
+    ax.plot([bingham(z) for z in zs], zs, "k-", label="Bingham, analytic")
+    for dp, mark in (("0.05", "o"), ("0.025", ".")):
+        x, a, t = last_particles(os.path.join(runs, "poiseuille_dp" + dp))
+        fluid = a["state"] == 1
+        ax.plot(a["velocity"][fluid, 0], x[fluid, 2], mark, ms=3, label="SPH, dp = %s m (t = %.0f s)" % (dp, t))
+    ax.axhspan(-TY / G, TY / G, color="0.9", label="plug |z| < tau_y / G")
+    ax.set_xlabel("u (m/s)")
+    ax.set_ylabel("z (m)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    save(fig, os.path.join(figs, "bingham_poiseuille.png"))
+
+
+def slump(runs, figs):
+    ell, dp = 29.43 / (1000 * 9.81), 0.01
+    x, a, t = last_particles(os.path.join(runs, "slump"))
+    fluid = a["state"] == 1
+    xs = x[fluid, 0]
+    front = xs.max() + dp / 2
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    ax.plot(x[fluid, 0], x[fluid, 2], ".", ms=2, color="0.5", label="SPH particles, t = %.1f s" % t)
+    d = [front * k / 200 for k in range(201)]
+    ax.plot([front - v for v in d], [math.sqrt(2 * ell * v) for v in d], "r-",
+            label="h = sqrt(2 tau_y d / (rho g)), d behind the front")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    ax.set_aspect(3)
+    ax.legend(fontsize=8)
+    save(fig, os.path.join(figs, "slump_deposit.png"))
+
+
+def static_bed(runs, figs):
+    fig, ax = plt.subplots(figsize=(6.5, 3.5))
+    for name, label in (("static_bed", "with the phase change"), ("static_bed_no_phase_change", "without")):
+        d = diagnostics(os.path.join(runs, name))
+        ax.plot(d["time"], d["max_sediment_displacement"], label=label)
+    ax.axhline(0.005, color="k", ls=":", label="dp / 2")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("largest bed displacement (m)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    save(fig, os.path.join(figs, "static_bed_creep.png"))
+
+
+def fronts(runs, figs, dp):
+    fig, ax = plt.subplots(figsize=(7, 4))
+    print("bed    front at 5 s  10 s   15 s (m)  entrained (m^2/m)  eroded length (m) at 10 s")
+    for bed, colour in (("rigid", "r"), ("dry", "orange"), ("wet", "b")):
+        d = diagnostics(os.path.join(runs, "%s_dp%s" % (bed, dp)))
+        ax.plot(d["time"], d["front_x"], color=colour, label="%s bed" % bed)
+        at = lambda t, k: d[k][min(range(len(d["time"])), key=lambda i: abs(d["time"][i] - t))] if k in d else float("nan")
+        print("%-5s  %6.1f  %6.1f  %6.1f   %8.2f   %8.1f" % (bed, at(5, "front_x"), at(10, "front_x"), at(15, "front_x"),
+                                                          at(10, "entrained_volume"), at(10, "eroded_length")))
+    ax.axvline(10, color="k", ls=":", lw=1)
+    ax.set_xlabel("time since the gate opened (s)")
+    ax.set_ylabel("front position x (m)")
+    ax.set_title("6 m^3 release, 2-D, dp = %s m" % dp)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, os.path.join(figs, "flume_fronts_dp%s.png" % dp))
+
+
+def sweep(runs, figs):
+    rigid = diagnostics(os.path.join(runs, "rigid_dp0.1"))
+    at = lambda d, t: d["front_x"][min(range(len(d["time"])), key=lambda i: abs(d["time"][i] - t))]
+    S, f10, f15 = [], [], []
+    for s in ("0", "0.25", "0.5", "0.75", "1"):
+        d = diagnostics(os.path.join(runs, "wet_S" + s))
+        S.append(float(s))
+        f10.append(at(d, 10))
+        f15.append(at(d, 15))
+    print("S     front at 10 s   at 15 s (m); rigid bed %.1f and %.1f" % (at(rigid, 10), at(rigid, 15)))
+    for s, a, b in zip(S, f10, f15):
+        print("%-5g %8.1f  %8.1f" % (s, a, b))
+    fig, ax = plt.subplots(figsize=(6.5, 4))
+    ax.plot(S, f10, "o-", label="front at t = 10 s")
+    ax.plot(S, f15, "s-", label="front at t = 15 s")
+    ax.axhline(at(rigid, 10), color="C0", ls=":", label="rigid bed, 10 s")
+    ax.axhline(at(rigid, 15), color="C1", ls=":", label="rigid bed, 15 s")
+    ax.set_xlabel("bed saturation S")
+    ax.set_ylabel("front position x (m)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, os.path.join(figs, "saturation_sweep.png"))
+
+
+if __name__ == "__main__":
+    what, runs, figs = sys.argv[1:4]
+    extra = sys.argv[4:]
+    globals()[what](runs, figs, *extra)
