@@ -34,7 +34,10 @@ materials:
     mu_max: 10000
     # the overridden wet bed nears liquefaction: the pore water's sound speed in (3.8)
     # is 1.5 times the bed's (120 m/s here), so lambda = S 2.25 rho_w / rho_bed, up to 0.98
-    sediment: {saturation: 1, saturated_density: 1750, lambda_max: 0.98, water: {sound_speed: 180}}
+    # mobilised bed stays softened, with or without debris in its support: it is part of
+    # the flowing mixture (docs/model.md, "Pore pressure and softening")
+    sediment: {saturation: 1, saturated_density: 1750, lambda_max: 0.98, water: {sound_speed: 180},
+               softening: yielding}
 time:
   end: 12.0
   output_interval: 0.5

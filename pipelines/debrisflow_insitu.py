@@ -70,6 +70,14 @@ def image_path(stem, info):
     return os.path.join(output_dir(), "%s_%06d.png" % (stem, info.timestep))
 
 
+def save_image(view, stem, info, size):
+    """Writes <insitu>/<stem>_<step>.png. PNG compression level 1 instead of ParaView's
+    default 5: a third less time per image (the in-situ cost is mostly images), files
+    somewhat larger."""
+    from paraview.simple import SaveScreenshot
+    SaveScreenshot(image_path(stem, info), view, ImageResolution=size, CompressionLevel="1")
+
+
 def time_label(view):
     """A text source in the view's upper left corner; call update_time each call."""
     text = Text(registrationName="time_%d" % id(view))

@@ -4,7 +4,7 @@ bed surface minus the static bed now; negative where material deposits) and a li
 of the centre-line erosion depth along the flume.
 Writes <insitu>/erosion_depth_<step>.png and <insitu>/erosion_profile_<step>.png."""
 from paraview import catalyst
-from paraview.simple import (CreateView, PlotOverLine, SaveScreenshot, Show, TrivialProducer)
+from paraview.simple import (CreateView, PlotOverLine, Show, TrivialProducer)
 
 import debrisflow_insitu as df
 
@@ -72,6 +72,6 @@ def catalyst_execute(info):
         half = max(0.02 * (b[1] - b[0]), 1e-3)
         b = [b[0], b[1], -half, half, 0.0, 0.0]
     df.frame(map_view, b, "top")
-    SaveScreenshot(df.image_path("erosion_depth", info), map_view, ImageResolution=size)
+    df.save_image(map_view, "erosion_depth", info, size)
     chart.ChartTitle = "centre-line erosion depth, t = %.2f s" % info.time
-    SaveScreenshot(df.image_path("erosion_profile", info), chart, ImageResolution=size)
+    df.save_image(chart, "erosion_profile", info, size)

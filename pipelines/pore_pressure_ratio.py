@@ -3,7 +3,7 @@
 view of the channel's centre section and, in 3-D, a top view, framed on the flowing
 material. Writes <insitu>/pore_pressure_side_<step>.png (and _top_ in 3-D)."""
 from paraview import catalyst
-from paraview.simple import CreateView, SaveScreenshot, Show, TrivialProducer
+from paraview.simple import CreateView, Show, TrivialProducer
 
 import debrisflow_insitu as df
 
@@ -40,4 +40,4 @@ def catalyst_execute(info):
         df.update_time(labels[side], info, view)
         df.frame(view, b, side)
         df.point_size(displays[side], view)
-        SaveScreenshot(df.image_path("pore_pressure_" + side, info), view, ImageResolution=size)
+        df.save_image(view, "pore_pressure_" + side, info, size)

@@ -3,7 +3,7 @@
 side view of the channel's centre section, framed on the flowing material.
 Writes <insitu>/yielded_phase_<step>.png."""
 from paraview import catalyst
-from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, GetScalarBar, SaveScreenshot, Show,
+from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, GetScalarBar, Show,
                              TrivialProducer)
 
 import debrisflow_insitu as df
@@ -49,4 +49,4 @@ def catalyst_execute(info):
         b = df.bounds_of(particles, info.time)
     df.frame(view, b, "side")
     df.point_size(display, view)
-    SaveScreenshot(df.image_path("yielded_phase", info), view, ImageResolution=size)
+    df.save_image(view, "yielded_phase", info, size)

@@ -132,26 +132,39 @@ def fronts(runs, figs, dp):
 
 
 def sweep(runs, figs):
+    """Front at 10 s, and the time the front reaches 66 m (before the bend, so the end of
+    the domain does not cap it), against the bed saturation S."""
+    def at(d, t):
+        return d["front_x"][min(range(len(d["time"])), key=lambda i: abs(d["time"][i] - t))]
+
+    def arrival(d, x):
+        return next((t for t, f in zip(d["time"], d["front_x"]) if f >= x), float("nan"))
+
     rigid = diagnostics(os.path.join(runs, "rigid_dp0.1"))
-    at = lambda d, t: d["front_x"][min(range(len(d["time"])), key=lambda i: abs(d["time"][i] - t))]
-    S, f10, f15 = [], [], []
+    S, f10, t66, ent = [], [], [], []
     for s in ("0", "0.25", "0.5", "0.75", "1"):
         d = diagnostics(os.path.join(runs, "wet_S" + s))
         S.append(float(s))
         f10.append(at(d, 10))
-        f15.append(at(d, 15))
-    print("S     front at 10 s   at 15 s (m); rigid bed %.1f and %.1f" % (at(rigid, 10), at(rigid, 15)))
-    for s, a, b in zip(S, f10, f15):
-        print("%-5g %8.1f  %8.1f" % (s, a, b))
-    fig, ax = plt.subplots(figsize=(6.5, 4))
-    ax.plot(S, f10, "o-", label="front at t = 10 s")
-    ax.plot(S, f15, "s-", label="front at t = 15 s")
-    ax.axhline(at(rigid, 10), color="C0", ls=":", label="rigid bed, 10 s")
-    ax.axhline(at(rigid, 15), color="C1", ls=":", label="rigid bed, 15 s")
-    ax.set_xlabel("bed saturation S")
-    ax.set_ylabel("front position x (m)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+        t66.append(arrival(d, 66))
+        ent.append(at({"time": d["time"], "front_x": d["entrained_volume"]}, 10))
+    print("S      front at 10 s (m)   front at 66 m (s)   entrained at 10 s (m^2/m)")
+    print("rigid  %8.1f           %8.2f" % (at(rigid, 10), arrival(rigid, 66)))
+    for row in zip(S, f10, t66, ent):
+        print("%-5g  %8.1f           %8.2f            %6.2f" % row)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.8))
+    a.plot(S, f10, "o-", label="erodible bed")
+    a.axhline(at(rigid, 10), color="r", ls=":", label="rigid bed")
+    a.set_ylabel("front position at t = 10 s (m)")
+    b.plot(S, t66, "o-", label="erodible bed (none: never)")
+    b.axhline(arrival(rigid, 66), color="r", ls=":", label="rigid bed")
+    b.set_ylabel("time the front reaches x = 66 m (s)")
+    for ax in (a, b):
+        ax.set_xlim(-0.05, 1.05)
+        ax.set_xlabel("bed saturation S")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("6 m^3 release over a 47 m bed, 2-D, dp = 0.1 m", fontsize=10)
     save(fig, os.path.join(figs, "saturation_sweep.png"))
 
 

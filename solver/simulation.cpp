@@ -199,7 +199,7 @@ void Simulation<D>::compute_rheology() {
       tau_y = mat.yield_stress(p, lambda, false);
       mu = viscosity(tau_y);
       yielded = rheology::is_yielded(mu * g, tau_y, ratio, g);
-      if (mat.bed && yielded && debris > 0 && lambda > 0) {  // softening (3.9)
+      if (mat.softens(yielded, debris, lambda)) {  // softening (3.9)
         tau_y = mat.yield_stress(p, lambda, true);
         mu = viscosity(tau_y);
       }
@@ -529,7 +529,7 @@ void unraw(const RawArray& a, std::vector<T>& v) {
   if (a.element_size != sizeof(T) || a.bytes.size() != a.count * sizeof(T))
     throw std::runtime_error("checkpoint array " + a.name + " has the wrong element size");
   v.resize(a.count);
-  if (a.count) std::memcpy(v.data(), a.bytes.data(), a.bytes.size());
+  if (a.count) std::memcpy(static_cast<void*>(v.data()), a.bytes.data(), a.bytes.size());  // trivially copyable doubles
 }
 
 const RawArray& find_array(const SolverState& s, const std::string& name) {

@@ -18,6 +18,10 @@ using Vec3 = std::array<Real, 3>;
 enum class Rheology { Newtonian, HBP };
 enum class YieldCriterion { None, Constant, MohrCoulomb, DruckerPrager };
 
+// Which yielding bed particles are softened by (3.9): those with debris in their support
+// (the paper's rule), or every yielding one (mobilised bed keeps its pore pressure).
+enum class Softening { WithDebris, Yielding };
+
 struct SedimentConfig {
   Real saturation = 0;            // S in [0, 1]: scales the pore-water pressure (3.8)
   Real saturated_density = 0;     // rho_sat; the bed's reference density is interpolated by S
@@ -25,6 +29,7 @@ struct SedimentConfig {
   Real water_sound_speed = 0;     // C_s0,w of (3.8); 0 = the sediment's own sound speed
   Real water_gamma = 7;
   Real lambda_max = 0.9;          // clamp of the pore-pressure ratio, < 1
+  Softening softening = Softening::WithDebris;
 };
 
 struct MaterialConfig {

@@ -57,6 +57,8 @@ void read_sediment(YamlMap& mat, MaterialConfig& m) {
   if (sc.saturated_density < m.density)
     s.fail("saturated_density", "must not be below the material's density " + std::to_string(m.density));
   sc.lambda_max = s.real("lambda_max", 0.9, {0.0, 1.0, false, true});
+  sc.softening = s.choice<Softening>("softening", {{"with_debris", Softening::WithDebris}, {"yielding", Softening::Yielding}},
+                                     Softening::WithDebris);
   if (s.has("water")) {
     YamlMap w = s.map("water");
     sc.water_density = w.real("density", 1000.0, Range::positive());

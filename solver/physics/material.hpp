@@ -32,6 +32,7 @@ struct Material {
   Real saturation = 0;   // S
   Tait water;            // EOS of the pore water, evaluated at the bed's density ratio
   Real lambda_max = 0.9;
+  bool soften_without_debris = false;  // sediment.softening: yielding
 
   bool viscoplastic() const { return rheology == Rheology::HBP; }
 
@@ -39,6 +40,13 @@ struct Material {
   Real pore_pressure(Real rho) const {
     if (!bed || saturation == 0) return 0.0;
     return saturation * water.pressure(rho * water.rho0() / eos.rho0());
+  }
+
+  // Whether (3.9) softens a bed particle: it yields, has pore pressure, and has debris in
+  // its support (the paper's rule) or, with sediment.softening: yielding, whatever is
+  // around it.
+  bool softens(bool yielded, int debris_neighbours, Real lambda) const {
+    return bed && yielded && lambda > 0 && (debris_neighbours > 0 || soften_without_debris);
   }
 
   // Yield stress at pressure p. `soften` applies (3.9) with pore-pressure ratio lambda
@@ -82,6 +90,7 @@ struct Material {
       // reference is rho_0,w and it is fed rho_i * rho_0,w / rho_0,bed
       mat.water = Tait(c.sediment->water_density, cw, c.sediment->water_gamma);
       mat.lambda_max = c.sediment->lambda_max;
+      mat.soften_without_debris = c.sediment->softening == Softening::Yielding;
     }
     return mat;
   }

@@ -61,8 +61,9 @@ RunOutcome Driver::run(bool resume) {
       e.last_step = solver_.step_count();
     }
   }
-  if (!resume) write_due(Force::All);
+  // observers start their clocks first, so the initial outputs count in the run's wall time
   for (auto* o : observers_) o->on_start(solver_);
+  if (!resume) write_due(Force::All);
   const Real end = solver_.config().time.end;
   RunOutcome outcome = RunOutcome::Finished;
   while (solver_.time() < end) {

@@ -1,14 +1,15 @@
 """The entrainment runs at t = 10 s (tests/flume/entrainment.cmake).
 
-Checked (the paper's findings that the model reproduces at this resolution):
-  - the dry bed brakes the flow: its front is behind the rigid-bed front and behind the
-    wet-bed front;
+Checked, the paper's findings (its Fig. 6) at this resolution (2-D, dp = 0.1 m):
+  - the paper's ordering: the front over the wet bed is ahead of the rigid-bed front,
+    which is ahead of the dry-bed front;
   - the wet bed is eroded over most of its 47 m (more than 80 %), the dry bed only over
     its first metres (less than 20 m);
   - the wet bed is entrained more than the dry bed.
-Reported, not checked: the wet-bed front against the rigid-bed front. The paper has the
-wet front ahead at 10 s; here the wet flow stalls while it mobilises the bed and only
-overtakes later (docs/validation.md).
+The wet bed's ordering holds with the mobilised bed kept softened
+(sediment.softening: yielding, the cases' setting); with the paper's rule (softening
+only with debris in the support) the wet front is 13 m behind the rigid one at 10 s
+(docs/validation.md).
 """
 import csv
 import sys
@@ -27,8 +28,9 @@ print("t = 10 s       front (m)   entrained (m^2/m)   eroded length (m)")
 print("rigid bed     %8.1f" % rigid["front_x"])
 for name, r in [("dry bed", dry), ("wet bed", wet)]:
     print("%-12s  %8.1f   %12.2f   %17.1f" % (name, r["front_x"], r["entrained_volume"], r["eroded_length"]))
-print("wet front %s the rigid front (the paper: ahead)" % ("ahead of" if wet["front_x"] > rigid["front_x"] else "behind"))
 failures = []
+if not wet["front_x"] > rigid["front_x"]:
+    failures.append("the wet-bed front is not ahead of the rigid-bed front")
 if not dry["front_x"] < rigid["front_x"]:
     failures.append("the dry-bed front is not behind the rigid-bed front")
 if not dry["front_x"] < wet["front_x"]:

@@ -111,6 +111,10 @@ TEST(CaseReader, OutOfRange) {
 }
 
 TEST(CaseReader, UnknownChoiceAndMaterial) {
+  const std::string bed = with("    density: 1000\n",
+                               "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n"
+                               "    sediment: {saturation: 1, softening: always}\n");
+  expect_error(bed, R"(materials\.water\.sediment\.softening: unknown choice 'always' \(expected one of: with_debris, yielding\))");
   expect_error(with("kind: fluid", "kind: lava"), R"(geometry\[1\]\.kind: unknown choice 'lava' \(expected one of: boundary, fluid, sediment\))");
   expect_error(with("material: water", "material: mud"), R"(geometry\[1\]\.material: no material named 'mud')");
 }

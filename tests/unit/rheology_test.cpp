@@ -116,6 +116,17 @@ TEST(Rheology, BedMaterialPorePressureAndYield) {
   const rheology::DruckerPrager soft = rheology::drucker_prager(rheology::softened_friction(40 * kDeg, lambda), 1.0);
   EXPECT_NEAR(m.yield_stress(p, lambda, true), soft.a * p + soft.k, 1e-9);
   EXPECT_LT(m.yield_stress(p, lambda, true), 0.6 * m.yield_stress(p, lambda, false));
+  // who is softened: a yielding particle with pore pressure and debris in its support;
+  // with softening: yielding, also one without debris
+  EXPECT_TRUE(m.softens(true, 1, lambda));
+  EXPECT_FALSE(m.softens(true, 0, lambda));
+  EXPECT_FALSE(m.softens(false, 3, lambda));
+  EXPECT_FALSE(m.softens(true, 3, 0.0));
+  c.sediment->softening = Softening::Yielding;
+  const Material mixed = Material::from_config(c, 30.0);
+  EXPECT_TRUE(mixed.softens(true, 0, lambda));
+  EXPECT_FALSE(mixed.softens(false, 0, lambda));
+  c.sediment->softening = Softening::WithDebris;
   // half saturated: the reference density and the ratio follow S
   c.sediment->saturation = 0.5;
   const Material half = Material::from_config(c, 30.0);
