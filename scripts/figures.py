@@ -142,7 +142,7 @@ def sweep(runs, figs):
 
     rigid = diagnostics(os.path.join(runs, "rigid_dp0.1"))
     S, f10, t66, ent = [], [], [], []
-    for s in ("0", "0.25", "0.5", "0.75", "1"):
+    for s in ("0", "0.25", "0.5", "0.6", "0.7", "0.75", "1"):
         d = diagnostics(os.path.join(runs, "wet_S" + s))
         S.append(float(s))
         f10.append(at(d, 10))

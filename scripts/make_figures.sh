@@ -6,7 +6,7 @@
 #   scripts/make_figures.sh static_bed          bed on a 31 degree slope, with and without the phase change
 #   scripts/make_figures.sh flume_gate [DP]     USGS gate release against the gauges (default dp 0.1)
 #   scripts/make_figures.sh flume_fronts [DP]   rigid, dry and wet beds: fronts (the paper's Fig. 6)
-#   scripts/make_figures.sh saturation_sweep    wet bed at S = 0, 0.25, 0.5, 0.75, 1
+#   scripts/make_figures.sh saturation_sweep    wet bed at S = 0, 0.25, 0.5, 0.6, 0.7, 0.75, 1
 # Runs go to runs/figures/, figures to docs/figures/. Build first (scripts/setup.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -58,7 +58,7 @@ case "${1:-}" in
     plot fronts "$runs" "$figs" "$dp" ;;
   saturation_sweep)
     run rigid_dp0.1 cases/usgs_entrainment_rigid.yaml --set time.end=15 --set output.vtk=false
-    for s in 0 0.25 0.5 0.75 1; do
+    for s in 0 0.25 0.5 0.6 0.7 0.75 1; do
       run wet_S$s cases/usgs_entrainment_wet.yaml --set materials.bed.sediment.saturation=$s --set time.end=15 \
         --set output.vtk=false --set insitu.pipelines=[extracts]
     done
