@@ -22,6 +22,18 @@ def diagnostics(run):
     return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
+def value_at(d, key, t):
+    """The diagnostics column `key` at the row nearest time t (NaN if there is no such column)."""
+    if key not in d:
+        return float("nan")
+    return d[key][min(range(len(d["time"])), key=lambda i: abs(d["time"][i] - t))]
+
+
+def arrival(d, x):
+    """The first time the front reaches x (NaN: never)."""
+    return next((t for t, f in zip(d["time"], d["front_x"]) if f >= x), float("nan"))
+
+
 def save(fig, path):
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -119,9 +131,9 @@ def fronts(runs, figs, dp):
     for bed, colour in (("rigid", "r"), ("dry", "orange"), ("wet", "b")):
         d = diagnostics(os.path.join(runs, "%s_dp%s" % (bed, dp)))
         ax.plot(d["time"], d["front_x"], color=colour, label="%s bed" % bed)
-        at = lambda t, k: d[k][min(range(len(d["time"])), key=lambda i: abs(d["time"][i] - t))] if k in d else float("nan")
-        print("%-5s  %6.1f  %6.1f  %6.1f   %8.2f   %8.1f" % (bed, at(5, "front_x"), at(10, "front_x"), at(15, "front_x"),
-                                                          at(10, "entrained_volume"), at(10, "eroded_length")))
+        print("%-5s  %6.1f  %6.1f  %6.1f   %8.2f   %8.1f" % (
+            bed, value_at(d, "front_x", 5), value_at(d, "front_x", 10), value_at(d, "front_x", 15),
+            value_at(d, "entrained_volume", 10), value_at(d, "eroded_length", 10)))
     ax.axvline(10, color="k", ls=":", lw=1)
     ax.set_xlabel("time since the gate opened (s)")
     ax.set_ylabel("front position x (m)")
@@ -134,27 +146,21 @@ def fronts(runs, figs, dp):
 def sweep(runs, figs):
     """Front at 10 s, and the time the front reaches 66 m (before the bend, so the end of
     the domain does not cap it), against the bed saturation S."""
-    def at(d, t):
-        return d["front_x"][min(range(len(d["time"])), key=lambda i: abs(d["time"][i] - t))]
-
-    def arrival(d, x):
-        return next((t for t, f in zip(d["time"], d["front_x"]) if f >= x), float("nan"))
-
     rigid = diagnostics(os.path.join(runs, "rigid_dp0.1"))
     S, f10, t66, ent = [], [], [], []
     for s in ("0", "0.25", "0.5", "0.6", "0.7", "0.75", "1"):
         d = diagnostics(os.path.join(runs, "wet_S" + s))
         S.append(float(s))
-        f10.append(at(d, 10))
+        f10.append(value_at(d, "front_x", 10))
         t66.append(arrival(d, 66))
-        ent.append(at({"time": d["time"], "front_x": d["entrained_volume"]}, 10))
+        ent.append(value_at(d, "entrained_volume", 10))
     print("S      front at 10 s (m)   front at 66 m (s)   entrained at 10 s (m^2/m)")
-    print("rigid  %8.1f           %8.2f" % (at(rigid, 10), arrival(rigid, 66)))
+    print("rigid  %8.1f           %8.2f" % (value_at(rigid, "front_x", 10), arrival(rigid, 66)))
     for row in zip(S, f10, t66, ent):
         print("%-5g  %8.1f           %8.2f            %6.2f" % row)
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.8))
     a.plot(S, f10, "o-", label="erodible bed")
-    a.axhline(at(rigid, 10), color="r", ls=":", label="rigid bed")
+    a.axhline(value_at(rigid, "front_x", 10), color="r", ls=":", label="rigid bed")
     a.set_ylabel("front position at t = 10 s (m)")
     b.plot(S, t66, "o-", label="erodible bed (none: never)")
     b.axhline(arrival(rigid, 66), color="r", ls=":", label="rigid bed")

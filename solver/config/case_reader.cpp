@@ -16,11 +16,9 @@ const std::vector<std::pair<std::string, ParticleKind>> kKinds = {
     {"boundary", ParticleKind::Boundary}, {"fluid", ParticleKind::Fluid}, {"sediment", ParticleKind::Sediment}};
 
 void read_yield(YamlMap& mat, MaterialConfig& m) {
-  if (!mat.has("yield")) {
-    mat.child("yield", false);
-    return;
-  }
-  YamlMap y = mat.map("yield");
+  std::optional<YamlMap> section = mat.optional_map("yield");
+  if (!section) return;
+  YamlMap& y = *section;
   m.yield = y.choice<YieldCriterion>("criterion", {{"none", YieldCriterion::None},
                                                    {"constant", YieldCriterion::Constant},
                                                    {"mohr_coulomb", YieldCriterion::MohrCoulomb},
@@ -46,11 +44,9 @@ void read_yield(YamlMap& mat, MaterialConfig& m) {
 }
 
 void read_sediment(YamlMap& mat, MaterialConfig& m) {
-  if (!mat.has("sediment")) {
-    mat.child("sediment", false);
-    return;
-  }
-  YamlMap s = mat.map("sediment");
+  std::optional<YamlMap> section = mat.optional_map("sediment");
+  if (!section) return;
+  YamlMap& s = *section;
   SedimentConfig sc;
   sc.saturation = s.real("saturation", 0.0, Range::between(0, 1));
   sc.saturated_density = s.real("saturated_density", m.density, Range::positive());
@@ -59,14 +55,12 @@ void read_sediment(YamlMap& mat, MaterialConfig& m) {
   sc.lambda_max = s.real("lambda_max", 0.9, {0.0, 1.0, false, true});
   sc.softening = s.choice<Softening>("softening", {{"with_debris", Softening::WithDebris}, {"yielding", Softening::Yielding}},
                                      Softening::WithDebris);
-  if (s.has("water")) {
-    YamlMap w = s.map("water");
+  if (auto found = s.optional_map("water")) {
+    YamlMap& w = *found;
     sc.water_density = w.real("density", 1000.0, Range::positive());
     sc.water_sound_speed = w.real("sound_speed", 0.0, Range::non_negative());
     sc.water_gamma = w.real("gamma", 7.0, {1.0, std::nullopt, false, false});
     w.finish();
-  } else {
-    s.child("water", false);
   }
   s.finish();
   m.sediment = sc;
@@ -105,11 +99,9 @@ MaterialConfig read_material(const std::string& name, const YAML::Node& node, co
 
 Frame read_frame(YamlMap& prim, int dim) {
   Frame f;
-  if (!prim.has("frame")) {
-    prim.child("frame", false);
-    return f;
-  }
-  YamlMap fr = prim.map("frame");
+  std::optional<YamlMap> section = prim.optional_map("frame");
+  if (!section) return f;
+  YamlMap& fr = *section;
   f.origin = fr.vector("origin", dim, Vec3{0, 0, 0});
   f.angle_deg = fr.real("angle", 0.0, Range::between(-90, 90));
   fr.finish();
@@ -206,8 +198,8 @@ PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const 
     p.layers = shape.integer("layers", 3, Range::between(1, 20));
     p.left = shape.choice<bool>("side", {{"left", true}, {"right", false}});
     span("width", dim == 3);
-    if (shape.has("gate")) {
-      YamlMap g = shape.map("gate");
+    if (auto found = shape.optional_map("gate")) {
+      YamlMap& g = *found;
       GateConfig gate;
       gate.opening = g.choice<GateOpening>(
           "opening", {{"bottom_up", GateOpening::BottomUp}, {"centre_out", GateOpening::CentreOut}},
@@ -226,8 +218,6 @@ PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const 
       }
       g.finish();
       p.gate = gate;
-    } else {
-      shape.child("gate", false);
     }
   } else {
     p.shape = Shape::Flume;
@@ -273,16 +263,14 @@ PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const 
 }
 
 void read_numerics(YamlMap& root, CaseConfig& c) {
-  if (!root.has("numerics")) {
-    root.child("numerics", false);
-    return;
-  }
-  YamlMap n = root.map("numerics");
+  std::optional<YamlMap> section = root.optional_map("numerics");
+  if (!section) return;
+  YamlMap& n = *section;
   NumericsConfig& nc = c.numerics;
   nc.cfl = n.real("cfl", 0.2, {0.0, 1.0, true, false});
   nc.coefh = n.real("coefh", 1.0, {0.5, 3.0, false, false});
-  if (n.has("viscosity")) {
-    YamlMap v = n.map("viscosity");
+  if (auto found = n.optional_map("viscosity")) {
+    YamlMap& v = *found;
     nc.viscosity = v.choice<ViscosityModel>(
         "model", {{"artificial", ViscosityModel::Artificial}, {"laminar", ViscosityModel::Laminar}});
     nc.alpha = v.real("alpha", nc.viscosity == ViscosityModel::Artificial ? 0.01 : 0.0, Range::non_negative());
@@ -290,18 +278,14 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
         "operator", {{"morris", ViscousOperator::Morris}, {"stress_tensor", ViscousOperator::StressTensor}},
         ViscousOperator::Morris);
     v.finish();
-  } else {
-    n.child("viscosity", false);
   }
-  if (n.has("density_diffusion")) {
-    YamlMap d = n.map("density_diffusion");
+  if (auto found = n.optional_map("density_diffusion")) {
+    YamlMap& d = *found;
     nc.diffusion = d.choice<DiffusionModel>("model", {{"none", DiffusionModel::None},
                                                       {"molteni", DiffusionModel::Molteni},
                                                       {"fourtakas", DiffusionModel::Fourtakas}});
     nc.delta = d.real("delta", 0.1, Range::between(0, 1));
     d.finish();
-  } else {
-    n.child("density_diffusion", false);
   }
   nc.boundary = n.choice<BoundaryModel>("boundary", {{"dynamic", BoundaryModel::Dynamic},
                                                     {"extrapolated", BoundaryModel::Extrapolated}},
@@ -320,11 +304,9 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
 }
 
 void read_domain(YamlMap& root, CaseConfig& c) {
-  if (!root.has("domain")) {
-    root.child("domain", false);
-    return;
-  }
-  YamlMap d = root.map("domain");
+  std::optional<YamlMap> section = root.optional_map("domain");
+  if (!section) return;
+  YamlMap& d = *section;
   c.domain.given = true;
   c.domain.min = d.vector("min", c.dimension);
   c.domain.max = d.vector("max", c.dimension);
@@ -384,19 +366,17 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
   c.time.output_interval = time.real("output_interval", std::nullopt, Range::positive());
   time.finish();
 
-  if (root.has("phase_change")) {
-    YamlMap pc = root.map("phase_change");
+  if (auto found = root.optional_map("phase_change")) {
+    YamlMap& pc = *found;
     c.phase_change.enabled = pc.boolean("enabled", true);
     c.phase_change.yield_stress_ratio = pc.real("yield_stress_ratio", 0.8, {0.0, 1.0, true, false});
     c.phase_change.rest_speed = pc.real("rest_speed", 0.01, Range::non_negative());
     c.phase_change.rest_time = pc.real("rest_time", 0.05, Range::non_negative());
     pc.finish();
-  } else {
-    root.child("phase_change", false);
   }
 
-  if (root.has("diagnostics")) {
-    YamlMap d = root.map("diagnostics");
+  if (auto found = root.optional_map("diagnostics")) {
+    YamlMap& d = *found;
     DiagnosticsConfig& dc = c.diagnostics;
     dc.interval = d.real("interval", 0.0, Range::non_negative());
     dc.front_min_neighbours = d.integer("front_min_neighbours", 3, Range::between(0, 1000));
@@ -411,12 +391,10 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
     dc.centre_half_width = d.real("centre_half_width", 0.0, Range::non_negative());  // 3-D only
     dc.centre_y = d.real("centre_y", 0.0);
     d.finish();
-  } else {
-    root.child("diagnostics", false);
   }
 
-  if (root.has("insitu")) {
-    YamlMap in = root.map("insitu");
+  if (auto found = root.optional_map("insitu")) {
+    YamlMap& in = *found;
     InsituConfig& ic = c.insitu;
     const YAML::Node pl = in.child("pipelines");
     const std::string pp = in.key_path("pipelines");
@@ -442,37 +420,29 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
     ic.particle_extract_every = in.integer("particle_extract_every", 10, Range::between(1, 1000000));
     ic.start_xvfb = in.boolean("start_xvfb", true);
     in.finish();
-  } else {
-    root.child("insitu", false);
   }
 
-  if (root.has("guard")) {
-    YamlMap g = root.map("guard");
+  if (auto found = root.optional_map("guard")) {
+    YamlMap& g = *found;
     c.guard.enabled = g.boolean("enabled", true);
     c.guard.density_band = g.real("density_band", 0.5, {0.0, 10.0, true, false});
     c.guard.speed_factor = g.real("speed_factor", 10.0, {1.0, std::nullopt, false, false});
     g.finish();
-  } else {
-    root.child("guard", false);
   }
 
-  if (root.has("checkpoint")) {
-    YamlMap k = root.map("checkpoint");
+  if (auto found = root.optional_map("checkpoint")) {
+    YamlMap& k = *found;
     c.checkpoint.every_steps = static_cast<std::uint64_t>(k.integer("every_steps", 0, Range::non_negative()));
     c.checkpoint.every_seconds = k.real("every_seconds", 0.0, Range::non_negative());
     c.checkpoint.keep = k.integer("keep", 3, Range::between(1, 1000));
     k.finish();
-  } else {
-    root.child("checkpoint", false);
   }
 
-  if (root.has("output")) {
-    YamlMap o = root.map("output");
+  if (auto found = root.optional_map("output")) {
+    YamlMap& o = *found;
     c.output.vtk = o.boolean("vtk", true);
     c.output.diagnostics = o.boolean("diagnostics", true);
     o.finish();
-  } else {
-    root.child("output", false);
   }
 
   for (int a = 0; a < c.dimension; ++a)

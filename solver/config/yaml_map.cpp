@@ -86,6 +86,14 @@ YAML::Node YamlMap::child(const std::string& key, bool required) { return checke
 
 YamlMap YamlMap::map(const std::string& key) { return YamlMap(checked(key, true), key_path(key), src_); }
 
+std::optional<YamlMap> YamlMap::optional_map(const std::string& key) {
+  if (!has(key)) {
+    used_.insert(key);
+    return std::nullopt;
+  }
+  return map(key);
+}
+
 Real YamlMap::real(const std::string& key, std::optional<Real> fallback, Range range) {
   const YAML::Node n = checked(key, !fallback.has_value());
   if (!n) return *fallback;

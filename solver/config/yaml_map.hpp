@@ -53,6 +53,9 @@ class YamlMap {
   // The raw child (marks the key as read). Fails if missing and required.
   YAML::Node child(const std::string& key, bool required = true);
   YamlMap map(const std::string& key);
+  // An optional section: its map when the key is there, nothing when it is not; the key
+  // counts as known either way (it is listed in "unknown key" messages).
+  std::optional<YamlMap> optional_map(const std::string& key);
 
   Real real(const std::string& key, std::optional<Real> fallback = std::nullopt, Range range = {});
   int integer(const std::string& key, std::optional<int> fallback = std::nullopt, Range range = {});

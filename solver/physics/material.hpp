@@ -50,7 +50,7 @@ struct Material {
   }
 
   // Yield stress at pressure p. `soften` applies (3.9) with pore-pressure ratio lambda
-  // (a yielding bed particle with debris in its support).
+  // (where softens() says so).
   Real yield_stress(Real p, Real lambda, bool soften) const {
     switch (yield) {
       case YieldCriterion::None: return 0.0;
