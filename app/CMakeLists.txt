@@ -1,4 +1,4 @@
-add_executable(debrisflow main.cpp cli.cpp insitu_setup.cpp progress.cpp restart.cpp run_command.cpp run_directory.cpp
+add_executable(debrisflow main.cpp cli.cpp insitu_setup.cpp machine_memory.cpp progress.cpp restart.cpp run_command.cpp run_directory.cpp
   run_log.cpp run_stats.cpp signals.cpp virtual_display.cpp)
 target_link_libraries(debrisflow PRIVATE debrisflow_core debrisflow_vtk debrisflow_csv debrisflow_checkpoint
   debrisflow_warnings)

@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include <cmath>
+
 namespace df::app {
 
 std::string help_text() {
@@ -20,6 +22,8 @@ run options:
   --catalyst SCRIPT  add a Catalyst pipeline script (repeatable)
   --force            replace the results of an earlier run in DIR
   --quiet            no progress line
+  --max-memory SIZE  refuse a case whose estimated peak memory exceeds SIZE (bytes,
+                     or with K, M, G, T; default: MemAvailable of /proc/meminfo)
   --restart RUN_DIR  resume RUN_DIR from its newest valid checkpoint (with its case
                      and overrides; --threads may change, nothing else)
 
@@ -34,6 +38,37 @@ by the guard (a blow-up: its state is in RUN_DIR/guard_state.vtp), 130/143 stopp
 a signal.
 Case keys are documented in docs/cases.md.
 )";
+}
+
+double parse_size(const std::string& text) {
+  const auto fail = [&]() -> double {
+    throw UsageError("--max-memory needs a size such as 8G, 512M or 300000 (bytes), got '" + text + "'");
+  };
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return fail();
+  }
+  std::string unit = text.substr(used);
+  if (unit.size() > 1 && (unit.back() == 'B' || unit.back() == 'b')) unit.pop_back();  // 8GB, 8GiB
+  if (unit.size() == 2 && (unit[1] == 'i' || unit[1] == 'I')) unit.pop_back();
+  double scale = 1;
+  if (unit.empty() || unit == "B" || unit == "b")
+    scale = 1;
+  else if (unit == "K" || unit == "k")
+    scale = 1024.0;
+  else if (unit == "M" || unit == "m")
+    scale = 1024.0 * 1024;
+  else if (unit == "G" || unit == "g")
+    scale = 1024.0 * 1024 * 1024;
+  else if (unit == "T" || unit == "t")
+    scale = 1024.0 * 1024 * 1024 * 1024;
+  else
+    return fail();
+  if (!(v > 0) || !std::isfinite(v)) return fail();
+  return v * scale;
 }
 
 Invocation parse(const std::vector<std::string>& args) {
@@ -79,6 +114,8 @@ Invocation parse(const std::vector<std::string>& args) {
       r.catalyst_scripts.push_back(value(k, a));
     } else if (a == "--restart") {
       r.restart = value(k, a);
+    } else if (a == "--max-memory") {
+      r.max_memory = parse_size(value(k, a));
     } else if (a == "--force") {
       r.force = true;
     } else if (a == "--quiet" || a == "-q") {

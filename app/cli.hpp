@@ -25,6 +25,7 @@ struct RunOptions {
   std::vector<std::string> catalyst_scripts;
   bool force = false;
   bool quiet = false;
+  std::optional<double> max_memory;     // --max-memory: bytes the run may use (else MemAvailable)
 };
 
 struct Invocation {
@@ -33,6 +34,9 @@ struct Invocation {
 };
 
 Invocation parse(const std::vector<std::string>& args);
+
+// "8G", "512M", "1.5GiB", "300000" (bytes) -> bytes; throws UsageError naming the text.
+double parse_size(const std::string& text);
 
 std::string help_text();
 

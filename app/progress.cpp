@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -49,7 +50,30 @@ std::string Progress::line(const Solver& s) const {
   return buf;
 }
 
+void Progress::estimates(const Solver& s) {
+  const std::uint64_t done = s.step_count() - step0_;
+  const double end = s.config().time.end;
+  if (done == 1) {
+    const double dt = s.last_step().dt;
+    steps_expected_ = dt > 0 ? (end - t0_) / dt : NAN;
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "  about %.3g steps to t = %.4g s (first time step %.3g s)%s", steps_expected_, end,
+                  dt, steps_expected_ > kLongRun ? ": a long run; its wall time is estimated after 100 steps" : "");
+    if (shown_) std::cout << "\r\033[K" << std::flush;
+    log_.line(buf);
+  } else if (done == kEstimateSteps && s.time() < end) {
+    const double wall = wall_seconds();
+    // by steps (the time step may shrink later) and by simulated time, the larger
+    const double by_steps = steps_expected_ / static_cast<double>(done) * wall;
+    const double by_time = (end - t0_) / (s.time() - t0_) * wall;
+    if (shown_) std::cout << "\r\033[K" << std::flush;
+    log_.line("  estimated wall time: " + clock_text(std::max(by_steps, by_time)) + " (from the first " +
+              std::to_string(kEstimateSteps) + " steps, " + clock_text(wall) + ")");
+  }
+}
+
 void Progress::on_step(const Solver& s) {
+  estimates(s);
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_).count();
   const double every = tty_ ? 0.5 : 5.0;

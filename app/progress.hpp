@@ -1,6 +1,8 @@
 // The progress line of a long run: simulated time / end, steps, steps per second and
 // the estimated time left. Updated in place on a terminal, printed every few seconds
-// otherwise.
+// otherwise. After the first step it says how many steps the run will take (time.end
+// over the first time step), warning when that is over kLongRun, and after the first
+// kEstimateSteps steps the wall time they predict for the whole run.
 #pragma once
 
 #include "run/driver.hpp"
@@ -19,8 +21,12 @@ class Progress final : public StepObserver {
 
   double wall_seconds() const;
 
+  static constexpr double kLongRun = 100000;           // steps
+  static constexpr std::uint64_t kEstimateSteps = 100;
+
  private:
   std::string line(const Solver& s) const;
+  void estimates(const Solver& s);
 
   RunLog& log_;
   bool quiet_;
@@ -29,6 +35,7 @@ class Progress final : public StepObserver {
   double t0_ = 0;
   std::uint64_t step0_ = 0;
   bool shown_ = false;
+  double steps_expected_ = 0;
 };
 
 }  // namespace df::app

@@ -6,6 +6,7 @@
 #include "core/parallel.hpp"
 #include "csv/diagnostics_csv.hpp"
 #include "insitu_setup.hpp"
+#include "machine_memory.hpp"
 #include "progress.hpp"
 #include "restart.hpp"
 #include "run/driver.hpp"
@@ -49,12 +50,24 @@ struct Start {
   std::filesystem::path dir;
   std::optional<double> resume_time;
   std::vector<std::string> notes;
+  RunEstimate estimate;
+  double start_rss = 0;  // the process's resident set when the estimate was made
 };
+
+// The particles and memory the case asks for, refused before anything is built when
+// they do not fit (a mistaken dp).
+void estimate_and_check(const RunOptions& opt, Start& s) {
+  s.estimate = estimate_run(s.cfg);
+  s.start_rss = resident_memory();
+  check_memory(s.cfg, s.estimate, opt.max_memory);
+  s.notes.push_back(describe(s.estimate));
+}
 
 // Fresh run: the case is read and built; errors exit with 2 before any output.
 int start_fresh(const RunOptions& opt, Start& s) {
   try {
     s.cfg = read_case_file(opt.case_file, opt.overrides);
+    estimate_and_check(opt, s);
     s.solver = make_solver(s.cfg);  // builds the particles: geometry errors surface here
   } catch (const CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -73,6 +86,7 @@ int start_resumed(const RunOptions& opt, Start& s) {
     const Resume r = find_checkpoint(s.dir, [&](const std::string& why) { s.notes.push_back("refused " + why); });
     s.source = r.checkpoint.source;
     s.cfg = read_case_text(s.source.text, (s.dir / "case.yaml").string(), s.source.overrides);
+    estimate_and_check(opt, s);
     s.solver = make_solver(s.cfg);
     s.solver->restore_state(r.checkpoint.state);
     s.resume_time = s.solver->time();
@@ -185,6 +199,8 @@ int run_case(const RunOptions& opt) {
              " particles, wall " + fmt(wall) + " s, " + fmt(n * steps / std::max(wall, 1e-9)) +
              " particle-steps/s, " + std::to_string(solver.removed_count()) + " particles left the domain");
     for (const auto& line : stats.summary()) log.line("  " + line);
+    log.line("  peak memory " + format_bytes(peak_resident_memory()) + " (estimated " +
+             format_bytes(st.estimate.peak_bytes() + st.start_rss) + ")");
     if (insitu.seconds)
       log.line("  in situ: " + std::to_string(insitu.calls()) + " calls, " + fmt(insitu.seconds()) + " s, " +
                fmt(100 * insitu.seconds() / std::max(wall, 1e-9), 3) + " % of the wall time; images and extracts in " +

@@ -9,6 +9,7 @@ add_library(debrisflow_core STATIC
   run/driver.cpp
   setup/geometry.cpp
   setup/initial_state.cpp
+  setup/run_estimate.cpp
   simulation.cpp
 )
 add_library(debrisflow::core ALIAS debrisflow_core)

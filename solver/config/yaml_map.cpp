@@ -164,6 +164,33 @@ std::array<Real, 2> YamlMap::pair(const std::string& key, std::optional<std::arr
   return {yaml_real(n[0], p, src_), yaml_real(n[1], p, src_)};
 }
 
+namespace {
+
+void check_duplicates(const YAML::Node& n, const std::string& path, const YamlSource& src, int depth) {
+  if (depth > 64) src.fail(n, path, "nested deeper than 64 levels (a recursive alias?)");
+  if (n.IsSequence()) {
+    for (std::size_t k = 0; k < n.size(); ++k) check_duplicates(n[k], path + "[" + std::to_string(k) + "]", src, depth + 1);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+    const std::string child = path.empty() ? key : path + "." + key;
+    if (!key.empty()) {
+      const auto [at, fresh] = seen.emplace(key, it->first.Mark());
+      if (!fresh)
+        src.fail(it->first, child,
+                 "duplicate key (first given at line " + std::to_string(at->second.line + 1) + "; a key may appear once)");
+    }
+    check_duplicates(it->second, child, src, depth + 1);
+  }
+}
+
+}  // namespace
+
+void check_duplicate_keys(const YAML::Node& root, const YamlSource& src) { check_duplicates(root, "", src, 0); }
+
 void YamlMap::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();

@@ -97,6 +97,11 @@ class YamlMap {
   std::set<std::string> used_;
 };
 
+// Fails on the first map in the tree that gives a key twice, naming both lines (yaml-cpp
+// keeps both pairs and reads the first, so a repeated key would silently lose a value),
+// or on nesting deeper than 64 levels (a recursive alias).
+void check_duplicate_keys(const YAML::Node& root, const YamlSource& src);
+
 // Reads a scalar node as a finite number, or fails naming the path.
 Real yaml_real(const YAML::Node& n, const std::string& path, const YamlSource& src);
 

@@ -23,17 +23,27 @@ const char* axis_name(int a, int dim) {
   return a == 0 ? "x" : (a == 1 ? "y" : "z");
 }
 
-AxisLattice lattice(Real lo, Real hi, Real dp, const PrimitiveConfig& p, int axis, int dim) {
+// Lattice points along one axis of [lo, hi], as a double (a mistaken dp can ask for more
+// than an int holds); throws when the region holds none.
+double lattice_points(Real lo, Real hi, Real dp, const PrimitiveConfig& p, int axis, int dim) {
   const Real L = hi - lo;
-  const int n = static_cast<int>(std::lround(L / dp));
-  if (n < 1) {
+  const double n = std::round(L / dp);
+  if (!(n >= 1)) {
     std::ostringstream msg;
     msg << p.where << ": dp = " << dp << " m is larger than the region, which is " << L << " m along "
         << axis_name(axis, dim) << " (needs dp <= " << 2 * L << ")";
     throw CaseError(msg.str());
   }
-  return {n, L / n};
+  return n;
 }
+
+AxisLattice lattice(Real lo, Real hi, Real dp, const PrimitiveConfig& p, int axis, int dim) {
+  const int n = static_cast<int>(lattice_points(lo, hi, dp, p, axis, dim));
+  return {n, (hi - lo) / n};
+}
+
+// Layers of a wall `height` high (at least one).
+double wall_layers(Real height, Real dp) { return std::max(1.0, std::round(height / dp)); }
 
 class Placer {
  public:
@@ -258,6 +268,76 @@ std::vector<Seed> polygon(const PrimitiveConfig& p, int dim, Real dp, const Plac
   return out;
 }
 
+// ---- particle counts without generating (the memory estimate) -----------------------
+// Each mirrors the loops of its generator above.
+
+double box_count(const PrimitiveConfig& p, int dim, Real dp) {
+  double n = 1;
+  for (int a = 0; a < dim; ++a) n *= lattice_points(p.min[a], p.max[a], dp, p, a, dim);
+  return n;
+}
+
+double tank_count(const PrimitiveConfig& p, int dim, Real dp) {
+  const double L = p.layers;
+  const int up = dim - 1;
+  double outer = 1, inner = 1;
+  for (int a = 0; a < dim; ++a) {
+    const double n = lattice_points(p.min[a], p.max[a], dp, p, a, dim);
+    inner *= n;
+    outer *= n + (a == up && p.open_top ? L : 2 * L);
+  }
+  return outer - inner;
+}
+
+double channel_count(const PrimitiveConfig& p, int dim, Real dp) {
+  const double nx = lattice_points(0, p.length, dp, p, 0, dim);
+  const double ny = dim == 3 ? lattice_points(-0.5 * p.width, 0.5 * p.width, dp, p, 1, dim) : 1;
+  const double L = p.layers;
+  const double nz = p.wall_height > 0 ? wall_layers(p.wall_height, dp) : 0;
+  const double ni = nx + (p.end_wall_upstream ? L : 0) + (p.end_wall_downstream ? L : 0);
+  const double nj = dim == 3 ? ny + 2 * L : 1;
+  return ni * nj * (nz + L) - nx * ny * nz;
+}
+
+double wall_count(const PrimitiveConfig& p, int dim, Real dp) {
+  const double along = lattice_points(0, std::hypot(p.to[0] - p.from[0], p.to[1] - p.from[1]), dp, p, 0, dim);
+  const double ny = dim == 3 ? lattice_points(p.width_min, p.width_max, dp, p, 1, dim) : 1;
+  return p.layers * ny * along;
+}
+
+double flume_count(const PrimitiveConfig& p, int dim, Real dp) {
+  const Real turn = (p.slope - p.end_slope) * std::numbers::pi_v<Real> / 180.0;
+  const Real total = (p.bend - p.upstream) + p.radius * turn + p.runout;
+  const double along = lattice_points(0, total, dp, p, 0, dim);
+  if (dim == 2) return along * p.layers;
+  const double ny = lattice_points(-0.5 * p.width, 0.5 * p.width, dp, p, 1, dim);
+  const double nz = wall_layers(p.wall_height, dp);
+  return along * ((nz + p.layers) * (ny + 2.0 * p.layers) - ny * nz);
+}
+
+// Exact (the generator's scan, without storing) while the bounding lattice is small;
+// the polygon's area over dp^2 beyond.
+double polygon_count(const PrimitiveConfig& p, int dim, Real dp) {
+  Real xmin = p.vertices[0][0], xmax = xmin, zmin = p.vertices[0][1], zmax = zmin;
+  Real area2 = 0;  // shoelace
+  for (std::size_t a = 0, b = p.vertices.size() - 1; a < p.vertices.size(); b = a++) {
+    const auto& v = p.vertices[a];
+    xmin = std::min(xmin, v[0]);
+    xmax = std::max(xmax, v[0]);
+    zmin = std::min(zmin, v[1]);
+    zmax = std::max(zmax, v[1]);
+    area2 += p.vertices[b][0] * v[1] - v[0] * p.vertices[b][1];
+  }
+  const double nx = std::ceil((xmax - xmin) / dp - 1e-9), nz = std::ceil((zmax - zmin) / dp - 1e-9);
+  const double ny = dim == 3 ? lattice_points(p.width_min, p.width_max, dp, p, 1, dim) : 1;
+  if (nx * nz > 4e6) return 0.5 * std::abs(area2) / (dp * dp) * ny;
+  double in = 0;
+  for (int i = 0; i < static_cast<int>(nx); ++i)
+    for (int k = 0; k < static_cast<int>(nz); ++k)
+      if (inside_polygon(p.vertices, xmin + (i + 0.5) * dp, zmin + (k + 0.5) * dp)) in += 1;
+  return in * ny;
+}
+
 }  // namespace
 
 Real gate_release_time(const GateConfig& gate, Real u) {
@@ -287,6 +367,18 @@ std::vector<Seed> generate(const PrimitiveConfig& p, int dim, Real dp) {
     case Shape::Flume: return flume(p, dim, dp, place);
   }
   return {};
+}
+
+double count_seeds(const PrimitiveConfig& p, int dim, Real dp) {
+  switch (p.shape) {
+    case Shape::Box: return box_count(p, dim, dp);
+    case Shape::Tank: return tank_count(p, dim, dp);
+    case Shape::Channel: return channel_count(p, dim, dp);
+    case Shape::Polygon: return polygon_count(p, dim, dp);
+    case Shape::Wall: return wall_count(p, dim, dp);
+    case Shape::Flume: return flume_count(p, dim, dp);
+  }
+  return 0;
 }
 
 }  // namespace df

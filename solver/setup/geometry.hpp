@@ -23,6 +23,13 @@ Real gate_release_time(const GateConfig& gate, Real u);
 // region holds no lattice point (dp larger than the region).
 std::vector<Seed> generate(const PrimitiveConfig& p, int dimension, Real dp);
 
+// How many particles generate() would make for this primitive, without making them:
+// exact for every shape (the polygon's count is its area over dp^2 when its lattice
+// exceeds 4 million points). A double, since a mistaken dp can ask for more particles
+// than any integer holds. Throws CaseError as generate() does for a region smaller
+// than dp.
+double count_seeds(const PrimitiveConfig& p, int dimension, Real dp);
+
 // The frame's unit "up" direction (its local last axis) in case coordinates.
 Vec3 frame_up(const Frame& f, int dimension);
 

@@ -1,0 +1,111 @@
+#include "setup/run_estimate.hpp"
+
+#include "core/kernel.hpp"
+#include "core/particles.hpp"
+#include "setup/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <type_traits>
+
+namespace df {
+
+namespace {
+
+template <class Field>
+constexpr double element_bytes(const Field&) {
+  return static_cast<double>(sizeof(typename std::decay_t<Field>::value_type));
+}
+
+// Bytes per particle of the particle arrays, from the field types themselves.
+template <int D>
+struct FieldBytes {
+  double state = 0, derived = 0;
+  FieldBytes() {
+    Particles<D> p;
+    p.visit_state([&](const char*, const auto& f) { state += element_bytes(f); });
+    p.visit_derived([&](const char*, const auto& f) { derived += element_bytes(f); });
+  }
+};
+
+// Lattice points within r (in spacings) of a lattice point, itself excluded.
+double lattice_neighbours(int dim, double r) {
+  const int m = static_cast<int>(std::ceil(r));
+  double n = 0;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = (dim == 3 ? -m : 0); k <= (dim == 3 ? m : 0); ++k)
+        if (i * i + j * j + k * k < r * r) n += 1;
+  return n - 1;
+}
+
+// Share of a wall particle's lattice neighbours that are moving particles, on average
+// over a wall: its first layer sees about half a support of flow, deeper layers less,
+// and walls bear flow over part of their area only. An upper estimate (measured shares:
+// docs/running.md).
+constexpr double kWallNeighbourShare = 0.25;
+
+template <int D>
+RunEstimate estimate(const CaseConfig& cfg) {
+  RunEstimate e;
+  for (const auto& p : cfg.geometry) {
+    const double n = count_seeds(p, D, cfg.dp);
+    (p.kind == ParticleKind::Boundary ? e.boundary : p.kind == ParticleKind::Fluid ? e.fluid : e.sediment) += n;
+  }
+  const double n = e.particles();
+  const double moving = e.fluid + e.sediment;
+  const Real h = smoothing_length(D, cfg.numerics.coefh, cfg.dp);
+  const Real reach = 2 * h * (1 + cfg.numerics.neighbour_skin);  // support + skin
+  e.neighbours = lattice_neighbours(D, reach / cfg.dp);
+  e.list_entries = e.neighbours * (moving + kWallNeighbourShare * e.boundary);
+
+  const FieldBytes<D> fb;
+  constexpr double vec = sizeof(Vec<D>), mat = sizeof(Mat<D>), real = sizeof(Real);
+  // Particles::permute's scratch holds one array per element type
+  const double sort_scratch = vec + mat + real + sizeof(std::uint8_t) + sizeof(std::uint32_t) + sizeof(Phase);
+  // the simulation's order_ (sort) and keep_ (removal, phase change) scratch
+  const double sim_scratch = sizeof(std::uint32_t) + sizeof(std::uint8_t);
+  e.fields = n * (fb.state + fb.derived + sort_scratch + sim_scratch);
+  // lists: index, per-chunk build buffers (as large again), counts and offsets, the
+  // positions at the build; the cell grid's key and cursor per particle
+  e.lists = e.list_entries * 2 * sizeof(std::uint32_t) + n * (2 * sizeof(std::uint32_t) + vec) +
+            n * 2 * sizeof(std::uint32_t);
+  // set-up: every primitive's seeds at once, the region index and the overlap check's
+  // sorted copy of the positions and its order; the lists do not exist yet
+  e.setup = n * (sizeof(Seed) + sizeof(std::uint16_t) + vec + sizeof(std::uint32_t));
+  // outputs: the VTK sink's vertex cells (offsets and connectivity, 8-byte ids) and, in
+  // 2-D, the vectors it widens to 3 components (position, velocity, displacement); a
+  // checkpoint copies the state twice (the arrays and the serialised payload)
+  const double vtk = cfg.output.vtk ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
+  const double checkpoint = 2 * n * (fb.state + vec);
+  e.output = std::max(vtk, checkpoint);
+  // the embedded Python and ParaView's modules, measured under Xvfb (docs/running.md)
+  e.insitu = cfg.insitu.pipelines.empty() ? 0 : 300.0 * 1024 * 1024;
+  return e;
+}
+
+}  // namespace
+
+double RunEstimate::peak_bytes() const {
+  return fields + std::max(setup, lists) + output + insitu;
+}
+
+RunEstimate estimate_run(const CaseConfig& cfg) {
+  return cfg.dimension == 3 ? estimate<3>(cfg) : estimate<2>(cfg);
+}
+
+std::string format_bytes(double b) {
+  char buf[64];
+  if (b >= 1024.0 * 1024 * 1024 * 1024 * 1024)
+    std::snprintf(buf, sizeof buf, "%.2g B", b);
+  else if (b >= 1024.0 * 1024 * 1024)
+    std::snprintf(buf, sizeof buf, "%.3g GiB", b / (1024.0 * 1024 * 1024));
+  else if (b >= 1024.0 * 1024)
+    std::snprintf(buf, sizeof buf, "%.3g MiB", b / (1024.0 * 1024));
+  else
+    std::snprintf(buf, sizeof buf, "%.3g KiB", b / 1024.0);
+  return buf;
+}
+
+}  // namespace df
