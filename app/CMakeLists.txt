@@ -4,7 +4,8 @@ target_link_libraries(debrisflow PRIVATE debrisflow_core debrisflow_vtk debrisfl
   debrisflow_warnings)
 target_compile_definitions(debrisflow PRIVATE DEBRISFLOW_PIPELINES_DIR="${PROJECT_SOURCE_DIR}/pipelines")
 if(DEBRISFLOW_WITH_CATALYST)
-  target_link_libraries(debrisflow PRIVATE debrisflow_catalyst)
+  target_link_libraries(debrisflow PRIVATE debrisflow_insitu_scripts ${CMAKE_DL_LIBS})
+  add_dependencies(debrisflow debrisflow_catalyst)  # the module it loads
   target_compile_definitions(debrisflow PRIVATE DEBRISFLOW_WITH_CATALYST=1)
 endif()
 install(TARGETS debrisflow)

@@ -1,7 +1,9 @@
 #include "insitu_setup.hpp"
 
 #ifdef DEBRISFLOW_WITH_CATALYST
-#include "catalyst/catalyst_sink.hpp"
+#include "catalyst/insitu_sink.hpp"
+
+#include <dlfcn.h>
 #endif
 
 #include <stdexcept>
@@ -35,6 +37,42 @@ InsituPlan plan_insitu(const CaseConfig& cfg, const RunOptions& opt) {
 #endif
 }
 
+#ifdef DEBRISFLOW_WITH_CATALYST
+namespace {
+
+// The Catalyst module: next to the executable (build tree), or in ../lib/debrisflow
+// (installed); loaded once and kept for the life of the process (ParaView does not
+// unload cleanly). RTLD_GLOBAL: the Python extension modules ParaView imports need
+// libpython's symbols, which the module brings.
+catalyst::MakeSink load_catalyst_module() {
+  static catalyst::MakeSink make = nullptr;
+  if (make) return make;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::vector<std::filesystem::path> candidates;
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / catalyst::kModuleName);
+    candidates.push_back(exe.parent_path().parent_path() / "lib" / "debrisflow" / catalyst::kModuleName);
+  }
+  std::string why = "not found next to the executable or in ../lib/debrisflow";
+  for (const auto& c : candidates) {
+    if (!std::filesystem::exists(c, ec)) continue;
+    void* handle = dlopen(c.c_str(), RTLD_NOW | RTLD_GLOBAL);
+    if (!handle) {
+      why = dlerror();
+      break;
+    }
+    make = reinterpret_cast<catalyst::MakeSink>(dlsym(handle, catalyst::kMakeSinkSymbol));
+    if (!make) why = c.string() + " has no " + catalyst::kMakeSinkSymbol;
+    break;
+  }
+  if (!make) throw std::runtime_error(std::string("cannot load the Catalyst adaptor ") + catalyst::kModuleName + ": " + why);
+  return make;
+}
+
+}  // namespace
+#endif
+
 InsituRun start_insitu(const InsituPlan& plan, const CaseConfig& cfg, const std::filesystem::path& run_dir,
                        VirtualDisplay& display, std::function<void(const std::string&)> warn,
                        std::function<void(const std::string&)> detail) {
@@ -42,16 +80,20 @@ InsituRun start_insitu(const InsituPlan& plan, const CaseConfig& cfg, const std:
   if (plan.empty()) return run;
 #ifdef DEBRISFLOW_WITH_CATALYST
   if (plan.renders && !display_available() && cfg.insitu.start_xvfb) display.start();
-  std::vector<catalyst::Pipeline> pipelines;
+  catalyst::SinkArgs args;
   for (const auto& s : plan.scripts) {
     catalyst::Pipeline p;
     p.script = s;
     p.name = std::filesystem::path(s).stem().string();
-    pipelines.push_back(p);
+    args.pipelines.push_back(p);
   }
-  auto sink = std::make_unique<catalyst::CatalystSink>(std::move(pipelines), cfg.insitu, run_dir / cfg.insitu.output,
-                                                       DEBRISFLOW_PIPELINES_DIR, std::move(warn), std::move(detail));
-  catalyst::CatalystSink* raw = sink.get();
+  args.cfg = cfg.insitu;
+  args.output_dir = run_dir / cfg.insitu.output;
+  args.helper_dir = DEBRISFLOW_PIPELINES_DIR;
+  args.warn = std::move(warn);
+  args.detail = std::move(detail);
+  std::unique_ptr<catalyst::InsituSink> sink(load_catalyst_module()(args));
+  catalyst::InsituSink* raw = sink.get();
   run.seconds = [raw] { return raw->seconds(); };
   run.calls = [raw] { return raw->calls(); };
   run.sink = std::move(sink);

@@ -6,32 +6,21 @@
 //   diagnostics  vtkTable, one row: time, step and the solver's diagnostics
 // Nothing here depends on the window system: rendering pipelines need whatever the
 // ParaView build needs (an X server for Debian's; none for OSMesa or EGL builds).
+// Built into the loadable module libdebrisflow_catalyst.so (insitu_sink.hpp), so that
+// ParaView is only loaded by runs that have pipelines.
 #pragma once
 
-#include "config/case_config.hpp"
-#include "run/driver.hpp"
+#include "catalyst/insitu_sink.hpp"
 
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace df::catalyst {
 
-// A pipeline that cannot be loaded: the message names the script and the Python error.
-class InsituError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-struct Pipeline {
-  std::string name;             // for messages, e.g. "erosion_depth"
-  std::filesystem::path script; // absolute path
-};
-
-class CatalystSink final : public OutputSink {
+class CatalystSink final : public InsituSink {
  public:
   // `warn` receives one-line messages (a pipeline that failed during the run);
   // `detail` the full Python output of a failure, for the log file.
@@ -45,21 +34,12 @@ class CatalystSink final : public OutputSink {
   void write(const StateView& state) override;
   void end(const StateView& state) override;
 
-  // Wall time spent in write() (s), and calls made.
-  double seconds() const;
-  std::size_t calls() const;
+  double seconds() const override;
+  std::size_t calls() const override;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// The script of a pipeline named in the case or on the command line: a shipped name
-// (pipelines/<name>.py), or a path (relative to `base`). Throws InsituError if missing.
-Pipeline resolve_pipeline(const std::string& name_or_path, const std::filesystem::path& shipped_dir,
-                          const std::filesystem::path& base);
-
-// True if the script renders (creates a view or saves a screenshot).
-bool renders(const Pipeline& p);
 
 }  // namespace df::catalyst

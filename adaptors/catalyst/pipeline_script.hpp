@@ -1,0 +1,32 @@
+// Catalyst pipeline scripts as the command sees them: found by name or path, and
+// whether they render. No VTK or ParaView here: the command resolves its pipelines
+// before it loads the Catalyst module.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+namespace df::catalyst {
+
+// A pipeline that cannot be found or loaded: the message names the script (and the
+// Python error).
+class InsituError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Pipeline {
+  std::string name;              // for messages, e.g. "erosion_depth"
+  std::filesystem::path script;  // absolute path
+};
+
+// The script of a pipeline named in the case or on the command line: a shipped name
+// (pipelines/<name>.py), or a path (relative to `base`). Throws InsituError if missing.
+Pipeline resolve_pipeline(const std::string& name_or_path, const std::filesystem::path& shipped_dir,
+                          const std::filesystem::path& base);
+
+// True if the script renders (creates a view or saves a screenshot).
+bool renders(const Pipeline& p);
+
+}  // namespace df::catalyst
