@@ -199,8 +199,8 @@ int run_case(const RunOptions& opt) {
              " particles, wall " + fmt(wall) + " s, " + fmt(n * steps / std::max(wall, 1e-9)) +
              " particle-steps/s, " + std::to_string(solver.removed_count()) + " particles left the domain");
     for (const auto& line : stats.summary()) log.line("  " + line);
-    log.line("  peak memory " + format_bytes(peak_resident_memory()) + " (estimated " +
-             format_bytes(st.estimate.peak_bytes() + st.start_rss) + ")");
+    log.line("  peak memory " + fmt(peak_resident_memory() / 1048576.0, 5) + " MiB (estimated " +
+             fmt((st.estimate.peak_bytes() + st.start_rss) / 1048576.0, 5) + " MiB)");
     if (insitu.seconds)
       log.line("  in situ: " + std::to_string(insitu.calls()) + " calls, " + fmt(insitu.seconds()) + " s, " +
                fmt(100 * insitu.seconds() / std::max(wall, 1e-9), 3) + " % of the wall time; images and extracts in " +

@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libgtest-dev
   paraview paraview-dev python3-paraview
   xvfb xauth
+  time                 # GNU time: the refusal test measures the resident memory
   python3-matplotlib   # scripts/compare_flume.py and scripts/figures.py plots
   # ParaView's exported VTK targets name these (see docs/ARCHITECTURE.md, "Build")
   libfreetype-dev libx11-dev libglew-dev libxml2-dev libopenmpi-dev libboost-dev

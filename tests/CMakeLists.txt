@@ -15,6 +15,7 @@ add_executable(debrisflow_unit_tests
   unit/kernel_test.cpp
   unit/operators_test.cpp
   unit/rheology_test.cpp
+  unit/run_estimate_test.cpp
   unit/tait_test.cpp
   ${PROJECT_SOURCE_DIR}/app/cli.cpp)
 target_include_directories(debrisflow_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 namespace df::checkpoint {
 
@@ -35,7 +34,6 @@ class Writer {
     put<std::uint64_t>(s.size());
     bytes_.insert(bytes_.end(), s.begin(), s.end());
   }
-  void put_bytes(const std::vector<char>& b) { bytes_.insert(bytes_.end(), b.begin(), b.end()); }
   const std::vector<char>& bytes() const { return bytes_; }
 
  private:
@@ -106,37 +104,50 @@ std::string file_name(std::uint64_t step) {
   return buf;
 }
 
+// The payload is streamed: a small leading record, then each array's header and its
+// bytes straight from the state, so a checkpoint costs no copy of the particle data
+// beyond the state itself (the checksum is computed over the same pieces in order).
 void write(const std::filesystem::path& file, const SolverState& s, const CaseSource& source) {
-  Writer payload;
-  payload.put(s.time);
-  payload.put(s.steps);
-  payload.put(s.verlet_counter);
-  payload.put(s.removed);
-  payload.put(s.released);
-  payload.put_string(source.text);
-  payload.put<std::uint64_t>(source.overrides.size());
-  for (const auto& o : source.overrides) payload.put_string(o);
-  payload.put<std::uint64_t>(s.arrays.size());
-  for (const auto& a : s.arrays) {
-    payload.put_string(a.name);
-    payload.put<std::uint64_t>(a.element_size);
-    payload.put<std::uint64_t>(a.count);
-    payload.put_bytes(a.bytes);
+  Writer lead;
+  lead.put(s.time);
+  lead.put(s.steps);
+  lead.put(s.verlet_counter);
+  lead.put(s.removed);
+  lead.put(s.released);
+  lead.put_string(source.text);
+  lead.put<std::uint64_t>(source.overrides.size());
+  for (const auto& o : source.overrides) lead.put_string(o);
+  lead.put<std::uint64_t>(s.arrays.size());
+  std::vector<Writer> array_heads(s.arrays.size());
+  std::uint64_t size = lead.bytes().size();
+  std::uint64_t sum = fnv1a(lead.bytes().data(), lead.bytes().size());
+  for (std::size_t k = 0; k < s.arrays.size(); ++k) {
+    const RawArray& a = s.arrays[k];
+    Writer& w = array_heads[k];
+    w.put_string(a.name);
+    w.put<std::uint64_t>(a.element_size);
+    w.put<std::uint64_t>(a.count);
+    sum = fnv1a(a.bytes.data(), a.bytes.size(), fnv1a(w.bytes().data(), w.bytes().size(), sum));
+    size += w.bytes().size() + a.bytes.size();
   }
   Writer head;
   for (char c : kMagic) head.put(c);
   head.put(kFormatVersion);
   head.put<std::uint32_t>(static_cast<std::uint32_t>(s.dimension));
   head.put(source.fingerprint());
-  head.put<std::uint64_t>(payload.bytes().size());
-  head.put(fnv1a(payload.bytes().data(), payload.bytes().size()));
+  head.put<std::uint64_t>(size);
+  head.put(sum);
 
   const std::filesystem::path tmp = file.string() + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw std::runtime_error("cannot create " + tmp.string() + ": " + std::strerror(errno));
   try {
     write_all(fd, head.bytes().data(), head.bytes().size(), tmp.string());
-    write_all(fd, payload.bytes().data(), payload.bytes().size(), tmp.string());
+    write_all(fd, lead.bytes().data(), lead.bytes().size(), tmp.string());
+    for (std::size_t k = 0; k < s.arrays.size(); ++k) {
+      write_all(fd, array_heads[k].bytes().data(), array_heads[k].bytes().size(), tmp.string());
+      write_all(fd, s.arrays[k].bytes.data(), s.arrays[k].bytes.size(), tmp.string());
+    }
     if (::fsync(fd) != 0) throw std::runtime_error("cannot sync " + tmp.string() + ": " + std::strerror(errno));
   } catch (...) {
     ::close(fd);
@@ -157,11 +168,13 @@ Checkpoint read(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::ifstream in(file, std::ios::binary);
   if (!in) throw CheckpointError(name + ": cannot be read");
-  const std::vector<char> all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // the head, then the payload into one buffer (the file is never held twice)
   constexpr std::size_t kHead = 8 + 4 + 4 + 8 + 8 + 8;
-  if (all.size() < kHead || !std::equal(kMagic, kMagic + 8, all.begin()))
+  std::vector<char> head_bytes(kHead);
+  in.read(head_bytes.data(), kHead);
+  if (static_cast<std::size_t>(in.gcount()) < kHead || !std::equal(kMagic, kMagic + 8, head_bytes.begin()))
     throw CheckpointError(name + ": not a debrisflow checkpoint");
-  Reader head(all, name);
+  Reader head(head_bytes, name);
   for (int k = 0; k < 8; ++k) head.get<char>();
   const auto version = head.get<std::uint32_t>();
   if (version != kFormatVersion)
@@ -172,10 +185,15 @@ Checkpoint read(const std::filesystem::path& file) {
   const auto fingerprint = head.get<std::uint64_t>();
   const auto size = head.get<std::uint64_t>();
   const auto checksum = head.get<std::uint64_t>();
-  if (all.size() - kHead != size)
-    throw CheckpointError(name + ": truncated (" + std::to_string(all.size() - kHead) + " of " + std::to_string(size) +
+  std::error_code ec;
+  const std::uintmax_t file_size = std::filesystem::file_size(file, ec);
+  const std::uint64_t stored = ec ? 0 : static_cast<std::uint64_t>(file_size) - kHead;
+  if (stored != size)
+    throw CheckpointError(name + ": truncated (" + std::to_string(stored) + " of " + std::to_string(size) +
                           " payload bytes)");
-  const std::vector<char> payload(all.begin() + kHead, all.end());
+  std::vector<char> payload(size);
+  in.read(payload.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uint64_t>(in.gcount()) != size) throw CheckpointError(name + ": cannot be read to its end");
   if (fnv1a(payload.data(), payload.size()) != checksum) throw CheckpointError(name + ": damaged (checksum mismatch)");
   Reader r(payload, name);
   c.state.time = r.get<Real>();

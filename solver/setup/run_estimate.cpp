@@ -75,11 +75,12 @@ RunEstimate estimate(const CaseConfig& cfg) {
   // sorted copy of the positions and its order; the lists do not exist yet
   e.setup = n * (sizeof(Seed) + sizeof(std::uint16_t) + vec + sizeof(std::uint32_t));
   // outputs: the VTK sink's vertex cells (offsets and connectivity, 8-byte ids) and, in
-  // 2-D, the vectors it widens to 3 components (position, velocity, displacement); a
-  // checkpoint copies the state twice (the arrays and the serialised payload)
+  // 2-D, the vectors it widens to 3 components (position, velocity, displacement), which
+  // VTK's allocator keeps after the write; a checkpoint copies the state once (the file
+  // is streamed from that copy)
   const double vtk = cfg.output.vtk ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
-  const double checkpoint = 2 * n * (fb.state + vec);
-  e.output = std::max(vtk, checkpoint);
+  const double checkpoint = n * (fb.state + vec);
+  e.output = vtk + checkpoint;
   // the embedded Python and ParaView's modules, measured under Xvfb (docs/running.md)
   e.insitu = cfg.insitu.pipelines.empty() ? 0 : 300.0 * 1024 * 1024;
   return e;
@@ -97,14 +98,17 @@ RunEstimate estimate_run(const CaseConfig& cfg) {
 
 std::string format_bytes(double b) {
   char buf[64];
-  if (b >= 1024.0 * 1024 * 1024 * 1024 * 1024)
+  const double kib = 1024.0, mib = kib * kib, gib = mib * kib, tib = gib * kib;
+  if (b >= 1024 * tib)
     std::snprintf(buf, sizeof buf, "%.2g B", b);
-  else if (b >= 1024.0 * 1024 * 1024)
-    std::snprintf(buf, sizeof buf, "%.3g GiB", b / (1024.0 * 1024 * 1024));
-  else if (b >= 1024.0 * 1024)
-    std::snprintf(buf, sizeof buf, "%.3g MiB", b / (1024.0 * 1024));
+  else if (b >= tib)
+    std::snprintf(buf, sizeof buf, "%.3g TiB", b / tib);
+  else if (b >= gib)
+    std::snprintf(buf, sizeof buf, "%.3g GiB", b / gib);
+  else if (b >= mib)
+    std::snprintf(buf, sizeof buf, "%.3g MiB", b / mib);
   else
-    std::snprintf(buf, sizeof buf, "%.3g KiB", b / 1024.0);
+    std::snprintf(buf, sizeof buf, "%.3g KiB", b / kib);
   return buf;
 }
 

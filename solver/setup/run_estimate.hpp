@@ -32,7 +32,7 @@ struct RunEstimate {
 // Throws CaseError as the geometry does for a region smaller than dp.
 RunEstimate estimate_run(const CaseConfig& cfg);
 
-// "1.23 GiB", "456 MiB", "7.8e+12 B" for the messages.
+// "456 MiB", "1.23 GiB", "2.2 TiB", "7.8e+18 B" for the messages.
 std::string format_bytes(double bytes);
 
 }  // namespace df

@@ -39,3 +39,32 @@ if(PVPYTHON)
             -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/read_vtp.py -P ${CMAKE_CURRENT_SOURCE_DIR}/vtk_roundtrip.cmake)
   set_tests_properties(cli.vtk_output_reads_in_paraview PROPERTIES LABELS cli TIMEOUT 300)
 endif()
+
+# A case that asks for more than the machine has stops at once (issue: a typo in dp):
+# within 2 s, under 100 MiB resident, with the estimate in the message.
+add_test(NAME cli.refuses_mistaken_dp
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
+          "-DARGS=--set;dp=1e-9" "-DEXPECT=dp = 1e-09 m asks for 4.26e\\+16 particles .*more than the 2\\^32"
+          -DMAX_MIB=100 -DMAX_SECONDS=2 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mistaken_dp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/refuse_quickly.cmake)
+add_test(NAME cli.refuses_more_than_available
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
+          "-DARGS=--set;dp=4e-6" "-DEXPECT=dp = 4e-06 m asks for 2.67e\\+09 particles .*TiB more memory at peak, more than the .* available \\(MemAvailable\\)"
+          -DMAX_MIB=100 -DMAX_SECONDS=2 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/too_fine
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/refuse_quickly.cmake)
+add_test(NAME cli.refuses_over_max_memory
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
+          "-DARGS=--set;dp=1e-4;--max-memory;1G" "-DEXPECT=asks for 4307018 particles .* more than --max-memory 1 GiB"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/max_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+add_test(NAME cli.restart_checks_memory
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/restart_memory.cmake)
+set_tests_properties(cli.refuses_mistaken_dp cli.refuses_more_than_available cli.refuses_over_max_memory
+  cli.restart_checks_memory PROPERTIES LABELS "cli;unit")
+# The estimate against the measured peak (2-D dam break, 2-D flume, 3-D dam break; a
+# few steps each, about 100k particles so that the data outweigh the program itself).
+add_test(NAME cli.memory_estimate
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DSRC=${PROJECT_SOURCE_DIR} -DTOL_PERCENT=30
+          "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_gate_release.yaml|dp=0.025|time.end=0.002;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/memory_estimate -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_estimate.cmake)
+set_tests_properties(cli.memory_estimate PROPERTIES LABELS cli PROCESSORS 2 TIMEOUT 600)

@@ -136,6 +136,22 @@ TEST(CaseReader, MalformedYaml) {
   expect_error("- 1\n- 2\n", R"(\(top level\): expected a map of keys, got a list)");
 }
 
+// yaml-cpp keeps both pairs of a repeated key and reads the first: every map of the
+// document is checked, and the message names both lines.
+TEST(CaseReader, DuplicateKeysNameBothLines) {
+  expect_error(with("dp: 0.01\n", "dp: 0.01\ndp: 0.02\n"), R"(^test\.yaml:4: dp: duplicate key \(first given at line 3)");
+  expect_error(with("    density: 1000\n", "    density: 1000\n    density: 1200\n"),
+               R"(^test\.yaml:7: materials\.water\.density: duplicate key \(first given at line 6)");
+  expect_error(with("    kind: fluid\n", "    kind: fluid\n    kind: sediment\n"),
+               R"(^test\.yaml:11: geometry\[1\]\.kind: duplicate key \(first given at line 10)");
+  expect_error(with("  end: 0.1\n", "  end: 0.1\n  end: 0.2\n"), R"(time\.end: duplicate key)");
+  // the same value twice is still a mistake (one of them was meant to be another key)
+  expect_error(with("  water:\n", "  water:\n    density: 1000\n"), R"(materials\.water\.density: duplicate key)");
+  // flow style too
+  expect_error(with("{min: [0, 0], max: [0.2, 0.2]}", "{min: [0, 0], max: [0.2, 0.2], min: [0, 0]}"),
+               R"(geometry\[0\]\.tank\.min: duplicate key)");
+}
+
 TEST(CaseReader, MissingFile) {
   try {
     read_case_file("/nonexistent/case.yaml");
