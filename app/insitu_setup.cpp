@@ -37,6 +37,27 @@ InsituPlan plan_insitu(const CaseConfig& cfg, const RunOptions& opt) {
 #endif
 }
 
+double insitu_memory_estimate(const CaseConfig& cfg, const RunOptions& opt) {
+  std::vector<std::string> names = cfg.insitu.pipelines;
+  names.insert(names.end(), opt.catalyst_scripts.begin(), opt.catalyst_scripts.end());
+  if (names.empty()) return 0;
+  constexpr double kMiB = 1024.0 * 1024.0;
+  int rendering = 0;
+#ifdef DEBRISFLOW_WITH_CATALYST
+  const std::filesystem::path base = std::filesystem::path(cfg.source).parent_path();
+  for (const auto& n : names) {
+    try {
+      rendering += catalyst::renders(catalyst::resolve_pipeline(n, DEBRISFLOW_PIPELINES_DIR, base)) ? 1 : 0;
+    } catch (const std::exception&) {
+      ++rendering;
+    }
+  }
+#else
+  rendering = static_cast<int>(names.size());
+#endif
+  return 300 * kMiB + (rendering > 0 ? 190 * kMiB + 40 * kMiB * (rendering - 1) : 0);
+}
+
 #ifdef DEBRISFLOW_WITH_CATALYST
 namespace {
 

@@ -26,6 +26,13 @@ struct InsituPlan {
 // Throws std::runtime_error naming a missing script, or if Catalyst is not built in.
 InsituPlan plan_insitu(const CaseConfig& cfg, const RunOptions& opt);
 
+// What the case's pipelines add to the run's memory: ParaView's Python (300 MiB, measured
+// with the extracts pipeline alone) and, when some pipeline renders, Mesa's software
+// renderer (190 MiB for the first rendering pipeline, 40 MiB for each further one;
+// docs/running.md). Pipelines that cannot be found count as rendering (plan_insitu
+// reports them).
+double insitu_memory_estimate(const CaseConfig& cfg, const RunOptions& opt);
+
 struct InsituRun {
   std::unique_ptr<OutputSink> sink;  // null when no pipeline runs
   std::function<double()> seconds;   // wall time in the pipelines, while the sink lives

@@ -58,6 +58,7 @@ struct Start {
 // they do not fit (a mistaken dp).
 void estimate_and_check(const RunOptions& opt, Start& s) {
   s.estimate = estimate_run(s.cfg);
+  s.estimate.insitu = insitu_memory_estimate(s.cfg, opt);
   s.start_rss = resident_memory();
   check_memory(s.cfg, s.estimate, opt.max_memory);
   s.notes.push_back(describe(s.estimate));

@@ -81,8 +81,6 @@ RunEstimate estimate(const CaseConfig& cfg) {
   const double vtk = cfg.output.vtk ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
   const double checkpoint = n * (fb.state + vec);
   e.output = vtk + checkpoint;
-  // the embedded Python and ParaView's modules, measured under Xvfb (docs/running.md)
-  e.insitu = cfg.insitu.pipelines.empty() ? 0 : 300.0 * 1024 * 1024;
   return e;
 }
 

@@ -22,7 +22,8 @@ struct RunEstimate {
   double lists = 0;   // Verlet lists, their build scratch and the cell-grid keys
   double setup = 0;   // set-up's transient: the seeds and the overlap check (freed before the run)
   double output = 0;  // buffers an output sink builds from the fields (VTK points and cells)
-  double insitu = 0;  // the Python/ParaView runtime of in-situ pipelines, when the case has any
+  double insitu = 0;  // ParaView's Python and rendering for in-situ pipelines: set by the
+                      // command, which knows the pipelines (app/insitu_setup.hpp)
 
   double particles() const { return boundary + fluid + sediment; }
   // Peak of the run: the larger of set-up and stepping, plus output and in situ.

@@ -61,10 +61,10 @@ add_test(NAME cli.restart_checks_memory
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/restart_memory.cmake)
 set_tests_properties(cli.refuses_mistaken_dp cli.refuses_more_than_available cli.refuses_over_max_memory
   cli.restart_checks_memory PROPERTIES LABELS "cli;unit")
-# The estimate against the measured peak (2-D dam break, 2-D flume, 3-D dam break; a
+# The estimate against the measured peak (2-D dam break, 2-D flume over an erodible bed, 3-D dam break; a
 # few steps each, about 100k particles so that the data outweigh the program itself).
 add_test(NAME cli.memory_estimate
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DSRC=${PROJECT_SOURCE_DIR} -DTOL_PERCENT=30
-          "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_gate_release.yaml|dp=0.025|time.end=0.002;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005"
+          "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_entrainment_dry.yaml|dp=0.0125|time.end=0.001;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/memory_estimate -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_estimate.cmake)
 set_tests_properties(cli.memory_estimate PROPERTIES LABELS cli PROCESSORS 2 TIMEOUT 600)

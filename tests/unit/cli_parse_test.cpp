@@ -37,5 +37,18 @@ TEST(CliParse, Errors) {
   EXPECT_THROW(parse({"run", "a.yaml", "--bogus"}), UsageError);
 }
 
+TEST(CliParse, MaxMemorySizes) {
+  EXPECT_EQ(*parse({"run", "a.yaml", "--max-memory", "8G"}).run.max_memory, 8.0 * 1024 * 1024 * 1024);
+  EXPECT_EQ(parse_size("512M"), 512.0 * 1024 * 1024);
+  EXPECT_EQ(parse_size("1.5GiB"), 1.5 * 1024 * 1024 * 1024);
+  EXPECT_EQ(parse_size("2GB"), 2.0 * 1024 * 1024 * 1024);
+  EXPECT_EQ(parse_size("300000"), 300000.0);
+  EXPECT_EQ(parse_size("64k"), 65536.0);
+  EXPECT_EQ(*parse({"run", "--restart", "runs/x", "--max-memory", "1T"}).run.max_memory, 1024.0 * 1024 * 1024 * 1024);
+  for (const char* bad : {"", "G", "-1G", "0", "8X", "8GiBs", "nan", "inf"})
+    EXPECT_THROW(parse_size(bad), UsageError) << bad;
+  EXPECT_THROW(parse({"run", "a.yaml", "--max-memory"}), UsageError);
+}
+
 }  // namespace
 }  // namespace df::app
