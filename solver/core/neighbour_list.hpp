@@ -76,8 +76,6 @@ class NeighbourList {
   bool periodic_;
   std::vector<std::uint32_t> offset_;  // size n + 1
   std::vector<std::uint32_t> index_;
-  std::vector<std::uint32_t> count_;
-  std::vector<std::vector<std::uint32_t>> chunk_index_;  // build scratch, one buffer per chunk
   std::vector<Vec<D>> x_ref_;          // positions at the last build
   std::size_t builds_ = 0;
 };

@@ -10,41 +10,35 @@
 
 namespace df {
 
-// One scan of the cells: fixed chunks of particles (independent of the thread count)
-// fill their own buffers in parallel, which are then laid end to end in order.
+// Two scans of the cells, each particle gathering its own: the first counts what each
+// particle lists (the offsets follow), the second writes each list into its place. The
+// lists are held once, with no build buffers beside them (twice the cell walk of a
+// buffered build, on builds that come every few tens of steps), and each list is in the
+// order of the cell walk whatever the thread count.
 template <int D>
 template <class Skip>
 void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Skip&& skip) {
-  constexpr std::size_t kChunk = 512;
   const std::size_t n = x.size();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  chunk_index_.resize(chunks);
-  count_.resize(n);
-  for_each_particle_balanced(chunks, [&](std::size_t c) {
-    std::vector<std::uint32_t>& out = chunk_index_[c];
-    out.clear();
-    const std::size_t end = std::min(n, (c + 1) * kChunk);
-    for (std::size_t i = c * kChunk; i < end; ++i) {
-      const std::size_t before = out.size();
-      grid.for_each_neighbour(i, x, [&](std::size_t j, const Vec<D>&, Real) {
-        if (!skip(i, j)) out.push_back(static_cast<std::uint32_t>(j));
-      });
-      count_[i] = static_cast<std::uint32_t>(out.size() - before);
-    }
-  });
   offset_.resize(n + 1);
   offset_[0] = 0;
+  for_each_particle_balanced(n, [&](std::size_t i) {
+    std::uint32_t c = 0;
+    grid.for_each_neighbour(i, x, [&](std::size_t j, const Vec<D>&, Real) { c += skip(i, j) ? 0 : 1; });
+    offset_[i + 1] = c;
+  });
   std::size_t total = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    total += count_[i];
+    total += offset_[i + 1];
     if (total > std::numeric_limits<std::uint32_t>::max())
       throw std::runtime_error("neighbour list larger than 2^32 entries: use fewer particles or a smaller coefh");
     offset_[i + 1] = static_cast<std::uint32_t>(total);
   }
   index_.resize(total);
-  for_each_particle(chunks, [&](std::size_t c) {
-    const std::vector<std::uint32_t>& in = chunk_index_[c];
-    std::copy(in.begin(), in.end(), index_.begin() + offset_[c * kChunk]);
+  for_each_particle_balanced(n, [&](std::size_t i) {
+    std::uint32_t k = offset_[i];
+    grid.for_each_neighbour(i, x, [&](std::size_t j, const Vec<D>&, Real) {
+      if (!skip(i, j)) index_[k++] = static_cast<std::uint32_t>(j);
+    });
   });
   x_ref_ = x;
   ++builds_;

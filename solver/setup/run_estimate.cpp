@@ -67,10 +67,9 @@ RunEstimate estimate(const CaseConfig& cfg) {
   // the simulation's order_ (sort) and keep_ (removal, phase change) scratch
   const double sim_scratch = sizeof(std::uint32_t) + sizeof(std::uint8_t);
   e.fields = n * (fb.state + fb.derived + sort_scratch + sim_scratch);
-  // lists: index, per-chunk build buffers (as large again), counts and offsets, the
-  // positions at the build; the cell grid's key and cursor per particle
-  e.lists = e.list_entries * 2 * sizeof(std::uint32_t) + n * (2 * sizeof(std::uint32_t) + vec) +
-            n * 2 * sizeof(std::uint32_t);
+  // lists: the index and the offsets, the positions at the build; the cell grid's key and
+  // cursor per particle
+  e.lists = e.list_entries * sizeof(std::uint32_t) + n * (sizeof(std::uint32_t) + vec) + n * 2 * sizeof(std::uint32_t);
   // set-up: every primitive's seeds at once, the region index and the overlap check's
   // sorted copy of the positions and its order; the lists do not exist yet
   e.setup = n * (sizeof(Seed) + sizeof(std::uint16_t) + vec + sizeof(std::uint32_t));
