@@ -4,10 +4,10 @@
 #include "core/neighbour_list_impl.hpp"
 #include "core/parallel.hpp"
 #include "diagnostics/flow_diagnostics.hpp"
+#include "physics/force_pass.hpp"
 #include "physics/operators.hpp"
-#include "physics/pair_terms.hpp"
 #include "physics/phase_change.hpp"
-#include "physics/rheology.hpp"
+#include "physics/rheology_pass.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,9 +48,9 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
   expected_max_speed_ = initial.expected_max_speed;
   for (const auto& m : materials_) {
     c_max_ = std::max(c_max_, m.eos.c0());
-    stress_ = stress_ || m.viscoplastic();
+    viscoplastic_ = viscoplastic_ || m.viscoplastic();
   }
-  viscous_walls_ = stress_ || cfg.numerics.viscosity == ViscosityModel::Laminar;
+  viscous_walls_ = viscoplastic_ || cfg.numerics.viscosity == ViscosityModel::Laminar;
   for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
   std::size_t counts[4] = {0, 0, 0, 0};
   for (Phase ph : P_.phase) ++counts[static_cast<int>(ph)];
@@ -109,7 +109,7 @@ void Simulation<D>::evaluate_rates() {
     for_each_particle(P_.size(), [&](std::size_t i) {
       P_.v_wall[i] = moves(P_.phase[i]) || !P_.active[i] ? Vec<D>::Zero() : wall_velocity(i, P_, nlist_, kernel_);
     });
-  if (stress_) compute_rheology();  // grad u, D (3.3), mu_eff (3.2), tau_y (3.4)-(3.9)
+  if (viscoplastic_) compute_rheology();  // grad u, D (3.3), mu_eff (3.2), tau_y (3.4)-(3.9)
   compute_forces();                 // drho/dt (1.1) + diffusion, du/dt (1.2)
 }
 
@@ -148,173 +148,17 @@ void Simulation<D>::update_pressure() {
   for_each_particle(P_.size(), [&](std::size_t i) { P_.p[i] = materials_[P_.material[i]].eos.pressure(P_.rho[i]); });
 }
 
-// Velocity gradient and rheology of every non-boundary particle. Static sediment is
-// evaluated too: its shear rate decides whether it yields (section 3.1).
+// Velocity gradient and rheology of every non-boundary particle (physics/rheology_pass.hpp).
 template <int D>
 void Simulation<D>::compute_rheology() {
-  const Real ratio = cfg_.phase_change.yield_stress_ratio;
-  for_each_particle_balanced(P_.size(), [&](std::size_t i) {
-    const Phase ph = P_.phase[i];
-    if (ph == Phase::Boundary) {
-      P_.tau[i].setZero();
-      return;
-    }
-    // a moving particle sees the walls' no-slip velocity; a static bed particle the
-    // true velocities, which decide whether it yields (and which are all zero when
-    // nothing near it moves)
-    const bool mobile = moves(ph);
-    if (!P_.active[i]) {
-      const Material& mat = materials_[P_.material[i]];
-      const Real lambda =
-          mat.bed ? rheology::pore_pressure_ratio(mat.pore_pressure(P_.rho[i]), P_.p[i], mat.lambda_max) : 0.0;
-      const Real tau_y = mat.viscoplastic() ? mat.yield_stress(P_.p[i], lambda, false) : 0.0;
-      const Real mu0 = mat.viscoplastic() ? rheology::effective_viscosity(0.0, tau_y, mat.K, mat.m, mat.n) : mat.K;
-      P_.shear_rate[i] = 0;
-      P_.mu_eff[i] = mat.mu_max > 0 ? std::min(mu0, mat.mu_max) : mu0;
-      P_.tau_y[i] = tau_y;
-      P_.lambda[i] = lambda;
-      P_.yielded[i] = 0;
-      P_.tau[i].setZero();
-      return;
-    }
-    const VelocityGradient<D> grad_u = velocity_gradient(i, P_, nlist_, kernel_, [&](std::size_t j) -> const Vec<D>& {
-      return mobile && !moves(P_.phase[j]) ? P_.v_wall[j] : P_.v[j];
-    });
-    const Mat<D>& L = grad_u.L;
-    const int debris = grad_u.fluid_neighbours;
-    const Mat<D> S = terms::deviatoric_strain_rate<D>(L);
-    const Real g = terms::equivalent_shear_rate<D>(S, L.trace());
-    const Material& mat = materials_[P_.material[i]];
-    Real mu = mat.K;
-    Real tau_y = 0, lambda = 0;
-    bool yielded = true;
-    if (mat.viscoplastic()) {
-      const Real p = P_.p[i];
-      if (mat.bed) lambda = rheology::pore_pressure_ratio(mat.pore_pressure(P_.rho[i]), p, mat.lambda_max);
-      if (mat.yield == YieldCriterion::MohrCoulomb) lambda = mat.pore_support;
-      const auto viscosity = [&](Real ty) {  // (3.2), then the cap
-        const Real m_eff = rheology::effective_viscosity(g, ty, mat.K, mat.m, mat.n);
-        return mat.mu_max > 0 ? std::min(m_eff, mat.mu_max) : m_eff;
-      };
-      tau_y = mat.yield_stress(p, lambda, false);
-      mu = viscosity(tau_y);
-      yielded = rheology::is_yielded(mu * g, tau_y, ratio, g);
-      if (mat.softens(yielded, debris, lambda)) {  // softening (3.9)
-        tau_y = mat.yield_stress(p, lambda, true);
-        mu = viscosity(tau_y);
-      }
-    }
-    P_.shear_rate[i] = g;
-    P_.mu_eff[i] = mu;
-    P_.tau_y[i] = tau_y;
-    P_.lambda[i] = lambda;
-    P_.yielded[i] = yielded;
-    P_.tau[i] = 2.0 * mu * S;  // (3.1)
-  });
+  rheology_pass(P_, nlist_, kernel_, materials_, cfg_.phase_change.yield_stress_ratio);
 }
 
-// Continuity with density diffusion, and the momentum equation, gathered per particle.
+// Continuity with density diffusion, and the momentum equation (physics/force_pass.hpp).
 template <int D>
 void Simulation<D>::compute_forces() {
-  const Real h = kernel_.h();
-  const Real eta2 = eta2_;
-  // the physical viscous operators: a regulariser 100 times smaller than the 0.01 h^2 of
-  // the artificial terms (which weakens them by 1-2 % at r ~ dp); pressure keeps
-  // particles apart, so r^2 never comes near it
-  const Real eta2_visc = 1e-2 * eta2_;
-  const NumericsConfig& num = cfg_.numerics;
-  const bool artificial = num.alpha > 0;
-  const bool laminar = !stress_ && num.viscosity == ViscosityModel::Laminar;
-  const DiffusionModel diff = num.delta > 0 ? num.diffusion : DiffusionModel::None;
-  const Real delta_h = num.delta * h;
-  const Vec<D> g = gravity_;
-  // Fourtakas' hydrostatic density difference: gravity along a periodic axis is held
-  // by shear, not by a pressure gradient (a periodic axis cannot carry one)
-  Vec<D> g_hydro = g;
-  for (int a = 0; a < D; ++a)
-    if (grid_.domain().periodic[static_cast<std::size_t>(a)]) g_hydro[a] = 0;
-  const bool stress = stress_;
-  const bool morris = num.viscous_operator == ViscousOperator::Morris;
-  const bool extrapolated = num.boundary == BoundaryModel::Extrapolated;
-  bool one_sound_speed = true, one_viscosity = true;
-  for (const auto& m : materials_) {
-    one_sound_speed = one_sound_speed && m.eos.c0() == materials_[0].eos.c0();
-    one_viscosity = one_viscosity && m.nu == materials_[0].nu;
-  }
-  for_each_particle_balanced(P_.size(), [&](std::size_t i) {
-    const Phase ph_i = P_.phase[i];
-    const bool mobile_i = moves(ph_i);
-    const Vec<D> vi = P_.v[i];
-    const Real rho_i = P_.rho[i];
-    const Real inv_rho_i = P_.inv_rho[i];
-    const Real p_i = P_.p[i];
-    const std::uint8_t mat_i = P_.material[i];
-    const Material& mi = materials_[mat_i];
-    const Real c_i = mi.eos.c0();
-    const Mat<D> tau_i = stress && !morris ? P_.tau[i] : Mat<D>::Zero();
-    const Real mu_i = stress ? P_.mu_eff[i] : 0.0;
-    // walls (boundary and static bed) take no diffusion from each other, only from
-    // moving particles of their material
-    const bool diffuses = diff != DiffusionModel::None && ph_i != Phase::Boundary;
-    if (!P_.active[i] || (extrapolated && ph_i == Phase::Boundary)) {  // nothing to integrate
-      P_.drho[i] = 0;
-      P_.acc[i].setZero();
-      P_.signal[i] = 0;
-      return;
-    }
-    const Real delta_h_c0 = delta_h * c_i;
-    const Real rho0_c2 = mi.eos.rho0() / (c_i * c_i);
-
-    Real drho = 0;
-    Vec<D> acc = Vec<D>::Zero();
-    Real signal = 0;
-    nlist_.for_each_neighbour(i, P_.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
-      const Phase ph_j = P_.phase[j];
-      const bool mobile_j = moves(ph_j);
-      if (!mobile_i && !mobile_j) return;  // two walls: nothing happens
-      const Real F = kernel_.gradient_factor(std::sqrt(r2));
-      const Vec<D> grad = F * r;
-      const Vec<D> v = vi - P_.v[j];
-      const Real rho_j = P_.rho[j];
-      const Real m_j = P_.mass[j];
-      const Real inv_rho_j = P_.inv_rho[j];
-      const Real V_j = m_j * inv_rho_j;
-
-      drho += terms::continuity<D>(rho_i, V_j, v, grad);  // (1.1)
-      if (diffuses && ph_j != Phase::Boundary && P_.material[j] == mat_i) {
-        Real drho_ji = rho_j - rho_i;
-        if (diff == DiffusionModel::Fourtakas) drho_ji -= rho0_c2 * g_hydro.dot(-r);  // minus rho^H_ji
-        drho += terms::diffusion(delta_h_c0, drho_ji, F, r2, eta2, V_j);
-      }
-      if (!mobile_i) return;
-
-      const Real mu = terms::mu_ij<D>(h, v, r, r2, eta2);
-      signal = std::max(signal, std::abs(mu));
-      acc += terms::pressure<D>(m_j, p_i, P_.p[j], inv_rho_i, inv_rho_j, grad);  // (1.2), pressure
-      if (stress && morris) {
-        // (1.2), viscous term; a wall (boundary or static bed) mirrors mu_eff and shows
-        // its no-slip velocity
-        const Real mu_sum = mobile_j ? mu_i + P_.mu_eff[j] : 2.0 * mu_i;
-        const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P_.v_wall[j]);
-        acc += terms::morris_viscosity<D>(m_j, mu_sum, inv_rho_i, inv_rho_j, F, r2, eta2_visc, v_visc);
-      } else if (stress) {
-        // (1.2) as the paper writes it; a wall mirrors the stress of the particle facing it
-        const Mat<D> tau_sum = mobile_j ? Mat<D>(tau_i + P_.tau[j]) : Mat<D>(2.0 * tau_i);
-        acc += terms::stress<D>(m_j, tau_sum, inv_rho_i, inv_rho_j, grad);
-      } else if (laminar) {
-        const Real nu = one_viscosity ? mi.nu : 0.5 * (mi.nu + materials_[P_.material[j]].nu);
-        const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P_.v_wall[j]);
-        acc += terms::laminar_viscosity<D>(m_j, nu, rho_i, rho_j, F, r2, eta2_visc, v_visc);
-      }
-      if (artificial) {
-        const Real c_bar = one_sound_speed ? c_i : 0.5 * (c_i + materials_[P_.material[j]].eos.c0());
-        acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + rho_j), mu, grad);
-      }
-    });
-    P_.drho[i] = drho;
-    P_.acc[i] = mobile_i ? Vec<D>(acc + g) : Vec<D>::Zero();
-    P_.signal[i] = signal;
-  });
+  force_pass(P_, nlist_, kernel_, materials_, {&cfg_.numerics, viscoplastic_, eta2_}, gravity_,
+             grid_.domain());
 }
 
 // Variable time step (2.5): dt = Co min(min_i sqrt(h/|f_i|), h/(c_s0 + max signal), h^2/nu_max)
@@ -326,7 +170,7 @@ Real Simulation<D>::time_step() {
   const Real s_max = reduce_max<Real>(n, 0.0, [&](std::size_t i) { return P_.signal[i]; });
   Real nu_max = 0;
   std::size_t capped = 0;
-  if (stress_) {
+  if (viscoplastic_) {
     nu_max = reduce_max<Real>(n, 0.0, [&](std::size_t i) { return moves(P_.phase[i]) ? P_.mu_eff[i] / P_.rho[i] : 0.0; });
     capped = reduce_sum<std::size_t>(n, 0, [&](std::size_t i) {
       const Real cap = materials_[P_.material[i]].mu_max;
@@ -421,10 +265,10 @@ void Simulation<D>::symplectic_correct(Real dt) {
 // mobile one at rest and no longer yielded becomes static again.
 template <int D>
 void Simulation<D>::change_phase() {
-  if (!stress_) return;
+  if (!viscoplastic_) return;
   const PhaseChange rule(cfg_.phase_change);
   const Real dt = info_.dt;
-  std::vector<std::uint8_t>& changed = keep_;  // scratch: 1 mobilised, 2 deposited
+  std::vector<std::uint8_t>& changed = phase_changed_;  // 1 mobilised, 2 deposited
   changed.assign(P_.size(), 0);
   for_each_particle(P_.size(), [&](std::size_t i) {
     const Phase now = P_.phase[i];

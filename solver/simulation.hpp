@@ -82,7 +82,7 @@ class Simulation final : public Solver {
   Real eta2_;
   Real c_max_ = 0;          // largest sound speed
   Real expected_max_speed_ = 0;
-  bool stress_ = false;     // some material is viscoplastic: viscous stress as a tensor
+  bool viscoplastic_ = false;   // some material is viscoplastic: viscous stress from mu_eff
   bool viscous_walls_ = false;  // physical viscosity: walls need their no-slip velocity
   std::vector<std::string> notes_;
 
@@ -95,7 +95,8 @@ class Simulation final : public Solver {
   StepInfo info_;
 
   std::vector<std::uint32_t> order_;
-  std::vector<std::uint8_t> keep_;
+  std::vector<std::uint8_t> keep_;           // scratch of the removals: 1 stays
+  std::vector<std::uint8_t> phase_changed_;  // scratch of the phase change
 };
 
 }  // namespace df

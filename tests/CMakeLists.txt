@@ -13,6 +13,7 @@ add_executable(debrisflow_unit_tests
   unit/cli_parse_test.cpp
   unit/geometry_test.cpp
   unit/kernel_test.cpp
+  unit/laws_test.cpp
   unit/operators_test.cpp
   unit/rheology_test.cpp
   unit/tait_test.cpp

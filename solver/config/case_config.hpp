@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "rheology/laws.hpp"
 
 #include <array>
 #include <cstdint>
@@ -14,9 +15,6 @@
 namespace df {
 
 using Vec3 = std::array<Real, 3>;
-
-enum class Rheology { Newtonian, HBP };
-enum class YieldCriterion { None, Constant, MohrCoulomb, DruckerPrager };
 
 // Which yielding bed particles are softened by (3.9): those with debris in their support
 // (the paper's rule), or every yielding one (mobilised bed keeps its pore pressure).
@@ -37,16 +35,9 @@ struct MaterialConfig {
   Real density = 0;       // reference density rho_0 (dry or debris density)
   Real sound_speed = 0;   // C_s0; 0 = chosen from numerics.expected_max_speed
   Real gamma = 7;
-  Rheology rheology = Rheology::Newtonian;
   Real nu = 0;            // kinematic viscosity (K = rho nu for HBP)
-  Real m = 100;           // Papanastasiou exponent (HBP)
-  Real n = 1;             // power-law index (HBP)
-  YieldCriterion yield = YieldCriterion::None;
-  Real tau_y = 0;         // constant yield stress (Pa)
-  Real phi_deg = 0;       // friction angle (MC, DP)
-  Real cohesion = 0;      // cohesion (Pa)
-  Real pore_pressure_ratio = 0;  // MC only: share of the pressure carried by pore fluid
-  Real mu_max = 0;        // cap on the effective viscosity (Pa s); 0 = no cap
+  FlowLaw flow;           // rheology: newtonian or hbp (rheology/laws.hpp)
+  YieldLaw yield;         // yield: its criterion and parameters
   std::optional<SedimentConfig> sediment;  // present for bed materials
 
   // rho_0 the EOS uses: for a bed, rho_b + S (rho_sat - rho_b).

@@ -2,6 +2,7 @@
 
 #include "config/yaml_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,32 +16,55 @@ namespace {
 const std::vector<std::pair<std::string, ParticleKind>> kKinds = {
     {"boundary", ParticleKind::Boundary}, {"fluid", ParticleKind::Fluid}, {"sediment", ParticleKind::Sediment}};
 
-void read_yield(YamlMap& mat, MaterialConfig& m) {
+// The yield laws a case can name (yield.criterion), each with its keys and its reader.
+// A new law is one entry here.
+struct YieldEntry {
+  const char* criterion;
+  std::vector<const char*> keys;
+  YieldLaw (*read)(YamlMap& y);
+};
+
+const std::vector<YieldEntry>& yield_laws() {
+  static const std::vector<YieldEntry> laws = {
+      {"none", {}, [](YamlMap&) -> YieldLaw { return NoYield{}; }},
+      {"constant", {"tau_y"},
+       [](YamlMap& y) -> YieldLaw { return ConstantYield{y.real("tau_y", std::nullopt, Range::non_negative())}; }},
+      {"mohr_coulomb", {"phi", "cohesion", "pore_pressure_ratio"},
+       [](YamlMap& y) -> YieldLaw {
+         const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
+         const Real c = y.real("cohesion", 0.0, Range::non_negative());
+         return MohrCoulomb::make(phi, c, y.real("pore_pressure_ratio", 0.0, Range::closed_open(0, 1)));
+       }},
+      {"drucker_prager", {"phi", "cohesion"},
+       [](YamlMap& y) -> YieldLaw {
+         const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
+         return DruckerPrager::make(phi, y.real("cohesion", 0.0, Range::non_negative()));
+       }},
+  };
+  return laws;
+}
+
+YieldLaw read_yield(YamlMap& mat) {
   std::optional<YamlMap> section = mat.optional_map("yield");
-  if (!section) return;
+  if (!section) return NoYield{};
   YamlMap& y = *section;
-  m.yield = y.choice<YieldCriterion>("criterion", {{"none", YieldCriterion::None},
-                                                   {"constant", YieldCriterion::Constant},
-                                                   {"mohr_coulomb", YieldCriterion::MohrCoulomb},
-                                                   {"drucker_prager", YieldCriterion::DruckerPrager}});
-  const bool frictional = m.yield == YieldCriterion::MohrCoulomb || m.yield == YieldCriterion::DruckerPrager;
-  if (m.yield == YieldCriterion::Constant) {
-    m.tau_y = y.real("tau_y", std::nullopt, Range::non_negative());
-  } else if (y.has("tau_y")) {
-    y.fail("tau_y", "only used with criterion: constant (a frictional criterion computes it)");
-  }
-  if (frictional) {
-    m.phi_deg = y.real("phi", std::nullopt, {0.0, 90.0, false, true});
-    m.cohesion = y.real("cohesion", 0.0, Range::non_negative());
-    if (m.yield == YieldCriterion::MohrCoulomb)
-      m.pore_pressure_ratio = y.real("pore_pressure_ratio", 0.0, {0.0, 1.0, false, true});
-    else if (y.has("pore_pressure_ratio"))
-      y.fail("pore_pressure_ratio", "only used with mohr_coulomb (a bed's pore pressure comes from its sediment block)");
-  } else {
-    for (const char* k : {"phi", "cohesion"})
-      if (y.has(k)) y.fail(k, "only used with criterion mohr_coulomb or drucker_prager");
+  const auto& laws = yield_laws();
+  std::vector<std::pair<std::string, std::size_t>> names;
+  for (std::size_t k = 0; k < laws.size(); ++k) names.emplace_back(laws[k].criterion, k);
+  const YieldEntry& law = laws[y.choice<std::size_t>("criterion", names)];
+  const YieldLaw result = law.read(y);
+  // a key of another criterion: say which criteria use it
+  for (auto it = y.node().begin(); it != y.node().end(); ++it) {
+    const std::string key = it->first.Scalar();
+    std::string users;
+    for (const auto& other : laws)
+      for (const char* k : other.keys)
+        if (key == k) users += (users.empty() ? "" : " or ") + std::string(other.criterion);
+    if (!users.empty() && std::find(law.keys.begin(), law.keys.end(), key) == law.keys.end())
+      y.fail(key, "only used with criterion: " + users);
   }
   y.finish();
+  return result;
 }
 
 void read_sediment(YamlMap& mat, MaterialConfig& m) {
@@ -52,14 +76,14 @@ void read_sediment(YamlMap& mat, MaterialConfig& m) {
   sc.saturated_density = s.real("saturated_density", m.density, Range::positive());
   if (sc.saturated_density < m.density)
     s.fail("saturated_density", "must not be below the material's density " + std::to_string(m.density));
-  sc.lambda_max = s.real("lambda_max", 0.9, {0.0, 1.0, false, true});
+  sc.lambda_max = s.real("lambda_max", 0.9, Range::closed_open(0, 1));
   sc.softening = s.choice<Softening>("softening", {{"with_debris", Softening::WithDebris}, {"yielding", Softening::Yielding}},
                                      Softening::WithDebris);
   if (auto found = s.optional_map("water")) {
     YamlMap& w = *found;
     sc.water_density = w.real("density", 1000.0, Range::positive());
     sc.water_sound_speed = w.real("sound_speed", 0.0, Range::non_negative());
-    sc.water_gamma = w.real("gamma", 7.0, {1.0, std::nullopt, false, false});
+    sc.water_gamma = w.real("gamma", 7.0, Range::at_least(1));
     w.finish();
   }
   s.finish();
@@ -74,21 +98,23 @@ MaterialConfig read_material(const std::string& name, const YAML::Node& node, co
   m.density = mat.real("density", std::nullopt, Range::positive());
   m.sound_speed = mat.real("sound_speed", 0.0, Range::non_negative());
   if (mat.has("sound_speed") && m.sound_speed == 0) mat.fail("sound_speed", "must be > 0 (or left out to choose it)");
-  m.gamma = mat.real("gamma", 7.0, {1.0, std::nullopt, false, false});
-  m.rheology = mat.choice<Rheology>("rheology", {{"newtonian", Rheology::Newtonian}, {"hbp", Rheology::HBP}},
-                                    Rheology::Newtonian);
-  const bool needs_nu = m.rheology == Rheology::HBP || visc == ViscosityModel::Laminar;
+  m.gamma = mat.real("gamma", 7.0, Range::at_least(1));
+  const bool hbp = mat.choice<bool>("rheology", {{"newtonian", false}, {"hbp", true}}, false);
+  const bool needs_nu = hbp || visc == ViscosityModel::Laminar;
   if (needs_nu)
     m.nu = mat.real("viscosity", std::nullopt, Range::non_negative());
   else
     m.nu = mat.real("viscosity", 0.0, Range::non_negative());
-  if (m.rheology == Rheology::HBP) {
-    m.m = mat.real("m", 100.0, Range::positive());
-    m.n = mat.real("n", 1.0, Range::positive());
-    m.mu_max = mat.real("mu_max", 0.0, Range::non_negative());
-    if (mat.has("mu_max") && m.mu_max == 0) mat.fail("mu_max", "must be > 0 (or left out for no cap)");
-    read_yield(mat, m);
+  if (hbp) {
+    HBP law;
+    law.m = mat.real("m", 100.0, Range::positive());
+    law.n = mat.real("n", 1.0, Range::positive());
+    law.mu_max = mat.real("mu_max", 0.0, Range::non_negative());
+    if (mat.has("mu_max") && law.mu_max == 0) mat.fail("mu_max", "must be > 0 (or left out for no cap)");
+    m.flow = law;
+    m.yield = read_yield(mat);
   } else {
+    m.flow = Newtonian{};
     for (const char* k : {"m", "n", "mu_max", "yield"})
       if (mat.has(k)) mat.fail(k, "only used with rheology: hbp");
   }
@@ -225,8 +251,8 @@ PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const 
     p.bend = shape.real("bend", std::nullopt);
     if (p.bend <= p.upstream) shape.fail("bend", "must lie downstream of 'upstream'");
     p.radius = shape.real("radius", std::nullopt, Range::positive());
-    p.slope = shape.real("slope", std::nullopt, {0.0, 90.0, true, true});
-    p.end_slope = shape.real("end_slope", std::nullopt, {-90.0, 90.0, true, true});
+    p.slope = shape.real("slope", std::nullopt, Range::open(0, 90));
+    p.end_slope = shape.real("end_slope", std::nullopt, Range::open(-90, 90));
     if (p.end_slope > p.slope) shape.fail("end_slope", "the runout must be less steep than the slope");
     p.runout = shape.real("runout", std::nullopt, Range::non_negative());
     p.layers = shape.integer("layers", 3, Range::between(1, 20));
@@ -267,8 +293,8 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
   if (!section) return;
   YamlMap& n = *section;
   NumericsConfig& nc = c.numerics;
-  nc.cfl = n.real("cfl", 0.2, {0.0, 1.0, true, false});
-  nc.coefh = n.real("coefh", 1.0, {0.5, 3.0, false, false});
+  nc.cfl = n.real("cfl", 0.2, Range::open_closed(0, 1));
+  nc.coefh = n.real("coefh", 1.0, Range::between(0.5, 3));
   if (auto found = n.optional_map("viscosity")) {
     YamlMap& v = *found;
     nc.viscosity = v.choice<ViscosityModel>(
@@ -291,7 +317,7 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
                                                     {"extrapolated", BoundaryModel::Extrapolated}},
                                         BoundaryModel::Dynamic);
   nc.expected_max_speed = n.real("expected_max_speed", 0.0, Range::non_negative());
-  nc.sound_speed_factor = n.real("sound_speed_factor", 10.0, {1.0, std::nullopt, false, false});
+  nc.sound_speed_factor = n.real("sound_speed_factor", 10.0, Range::at_least(1));
   nc.integrator = n.choice<Integrator>("integrator", {{"verlet", Integrator::Verlet}, {"symplectic", Integrator::Symplectic}},
                                       Integrator::Verlet);
   if (nc.integrator == Integrator::Symplectic && n.has("verlet_steps"))
@@ -369,7 +395,7 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
   if (auto found = root.optional_map("phase_change")) {
     YamlMap& pc = *found;
     c.phase_change.enabled = pc.boolean("enabled", true);
-    c.phase_change.yield_stress_ratio = pc.real("yield_stress_ratio", 0.8, {0.0, 1.0, true, false});
+    c.phase_change.yield_stress_ratio = pc.real("yield_stress_ratio", 0.8, Range::open_closed(0, 1));
     c.phase_change.rest_speed = pc.real("rest_speed", 0.01, Range::non_negative());
     c.phase_change.rest_time = pc.real("rest_time", 0.05, Range::non_negative());
     pc.finish();
@@ -425,8 +451,8 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
   if (auto found = root.optional_map("guard")) {
     YamlMap& g = *found;
     c.guard.enabled = g.boolean("enabled", true);
-    c.guard.density_band = g.real("density_band", 0.5, {0.0, 10.0, true, false});
-    c.guard.speed_factor = g.real("speed_factor", 10.0, {1.0, std::nullopt, false, false});
+    c.guard.density_band = g.real("density_band", 0.5, Range::open_closed(0, 10));
+    c.guard.speed_factor = g.real("speed_factor", 10.0, Range::at_least(1));
     g.finish();
   }
 

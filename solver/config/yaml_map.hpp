@@ -37,7 +37,11 @@ struct Range {
 
   static Range positive() { return {0.0, std::nullopt, true, false}; }
   static Range non_negative() { return {0.0, std::nullopt, false, false}; }
-  static Range between(Real a, Real b) { return {a, b, false, false}; }
+  static Range between(Real a, Real b) { return {a, b, false, false}; }         // [a, b]
+  static Range closed_open(Real a, Real b) { return {a, b, false, true}; }     // [a, b)
+  static Range open_closed(Real a, Real b) { return {a, b, true, false}; }     // (a, b]
+  static Range open(Real a, Real b) { return {a, b, true, true}; }             // (a, b)
+  static Range at_least(Real a) { return {a, std::nullopt, false, false}; }    // [a, inf)
 };
 
 class YamlMap {

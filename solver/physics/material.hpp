@@ -1,32 +1,24 @@
-// A material as the solver uses it: its EOS, rheology and yield law, with the derived
-// constants computed once from its MaterialConfig.
+// A material as the solver uses it: its EOS and its laws (rheology/laws.hpp), with the
+// derived constants computed once from its MaterialConfig.
 #pragma once
 
 #include "config/case_config.hpp"
-#include "physics/rheology.hpp"
 #include "physics/tait.hpp"
+#include "rheology/laws.hpp"
 
-#include <numbers>
 #include <string>
+#include <variant>
 
 namespace df {
 
 struct Material {
   std::string name;
   Tait eos;
-  Rheology rheology = Rheology::Newtonian;
+  FlowLaw flow;
+  YieldLaw yield;
   Real nu = 0;      // kinematic viscosity
   Real K = 0;       // consistency rho_0 nu
-  Real m = 100;     // Papanastasiou exponent
-  Real n = 1;       // power-law index
-  YieldCriterion yield = YieldCriterion::None;
-  Real tau_y = 0;   // constant yield stress
-  Real phi = 0;     // friction angle, radians (phi' of (3.9) for a bed)
-  Real tan_phi = 0;
-  Real cohesion = 0;
-  Real pore_support = 0;       // MC: share of the pressure carried by pore fluid (lambda_d)
-  rheology::DruckerPrager dp;  // unsoftened
-  Real mu_max = 0;  // cap on mu_eff, 0 = none
+  Real mu_max = 0;  // the flow law's cap on mu_eff, 0 = none
 
   bool bed = false;      // has a sediment block: pore pressure (3.8)
   Real saturation = 0;   // S
@@ -34,7 +26,9 @@ struct Material {
   Real lambda_max = 0.9;
   bool soften_without_debris = false;  // sediment.softening: yielding
 
-  bool viscoplastic() const { return rheology == Rheology::HBP; }
+  bool viscoplastic() const {
+    return std::visit([](const auto& f) { return std::decay_t<decltype(f)>::viscoplastic; }, flow);
+  }
 
   // Pore-water pressure (3.8), scaled by the saturation S (the project's extension).
   Real pore_pressure(Real rho) const {
@@ -42,26 +36,23 @@ struct Material {
     return saturation * water.pressure(rho * water.rho0() / eos.rho0());
   }
 
+  // The pore-pressure ratio of a bed particle at density rho and pressure p; 0 off beds.
+  Real bed_lambda(Real rho, Real p) const {
+    return bed ? rheology::pore_pressure_ratio(pore_pressure(rho), p, lambda_max) : 0.0;
+  }
+
+  LawContext law_context(Real yield_ratio) const { return {K, yield_ratio, {bed, soften_without_debris}}; }
+
   // Whether (3.9) softens a bed particle: it yields, has pore pressure, and has debris in
   // its support (the paper's rule) or, with sediment.softening: yielding, whatever is
   // around it.
   bool softens(bool yielded, int debris_neighbours, Real lambda) const {
-    return bed && yielded && lambda > 0 && (debris_neighbours > 0 || soften_without_debris);
+    return SofteningRule{bed, soften_without_debris}.applies(yielded, debris_neighbours, lambda);
   }
 
-  // Yield stress at pressure p. `soften` applies (3.9) with pore-pressure ratio lambda
-  // (where softens() says so).
+  // Yield stress at pressure p (outside the passes, which visit the law once).
   Real yield_stress(Real p, Real lambda, bool soften) const {
-    switch (yield) {
-      case YieldCriterion::None: return 0.0;
-      case YieldCriterion::Constant: return tau_y;
-      case YieldCriterion::MohrCoulomb: return rheology::mohr_coulomb((1.0 - pore_support) * p, tan_phi, cohesion);
-      case YieldCriterion::DruckerPrager:
-        if (soften && lambda > 0)
-          return rheology::drucker_prager_yield(p, rheology::drucker_prager(rheology::softened_friction(phi, lambda), cohesion));
-        return rheology::drucker_prager_yield(p, dp);
-    }
-    return 0.0;
+    return std::visit([&](const auto& y) { return y.stress(p, lambda, soften); }, yield);
   }
 
   static Material from_config(const MaterialConfig& c, Real sound_speed) {
@@ -69,19 +60,11 @@ struct Material {
     mat.name = c.name;
     const Real rho0 = c.reference_density();
     mat.eos = Tait(rho0, sound_speed, c.gamma);
-    mat.rheology = c.rheology;
+    mat.flow = c.flow;
+    mat.yield = c.yield;
     mat.nu = c.nu;
     mat.K = rho0 * c.nu;
-    mat.m = c.m;
-    mat.n = c.n;
-    mat.yield = c.yield;
-    mat.tau_y = c.tau_y;
-    mat.phi = c.phi_deg * std::numbers::pi_v<Real> / 180.0;
-    mat.tan_phi = std::tan(mat.phi);
-    mat.cohesion = c.cohesion;
-    mat.pore_support = c.pore_pressure_ratio;
-    mat.dp = rheology::drucker_prager(mat.phi, c.cohesion);
-    mat.mu_max = c.mu_max;
+    mat.mu_max = std::visit([](const auto& f) { return f.cap(); }, c.flow);
     if (c.sediment) {
       mat.bed = true;
       mat.saturation = c.sediment->saturation;

@@ -47,7 +47,7 @@ TEST(CaseReader, ValidCaseAndDefaults) {
   ASSERT_EQ(c.materials.size(), 1u);
   EXPECT_EQ(c.materials[0].name, "water");
   EXPECT_DOUBLE_EQ(c.materials[0].gamma, 7.0);
-  EXPECT_EQ(c.materials[0].rheology, Rheology::Newtonian);
+  EXPECT_TRUE(std::holds_alternative<Newtonian>(c.materials[0].flow));
   ASSERT_EQ(c.geometry.size(), 2u);
   EXPECT_EQ(c.geometry[0].shape, Shape::Tank);
   EXPECT_EQ(c.geometry[0].kind, ParticleKind::Boundary);
@@ -124,6 +124,27 @@ TEST(CaseReader, ConflictingKeys) {
                R"(geometry\[1\]\.tank: conflicts with 'box')");
   expect_error(with("    density: 1000\n", "    density: 1000\n    yield: {criterion: constant, tau_y: 1}\n"),
                R"(materials\.water\.yield: only used with rheology: hbp)");
+  const std::string hbp = "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n";
+  expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: drucker_prager, phi: 30, tau_y: 1}\n"),
+               R"(materials\.water\.yield\.tau_y: only used with criterion: constant)");
+  expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: constant, tau_y: 1, phi: 30}\n"),
+               R"(materials\.water\.yield\.phi: only used with criterion: mohr_coulomb or drucker_prager)");
+  expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: drucker_prager, phi: 30, pore_pressure_ratio: 0.5}\n"),
+               R"(materials\.water\.yield\.pore_pressure_ratio: only used with criterion: mohr_coulomb)");
+}
+
+// The laws a case names arrive in the config as values, their derived constants computed.
+TEST(CaseReader, MaterialLawsAsValues) {
+  const CaseConfig c = read_case_text(
+      with("    density: 1000\n", "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n    mu_max: 50\n"
+                                   "    yield: {criterion: mohr_coulomb, phi: 45, pore_pressure_ratio: 0.25}\n"),
+      "tiny.yaml");
+  const MaterialConfig& m = c.materials[0];
+  ASSERT_TRUE(std::holds_alternative<HBP>(m.flow));
+  EXPECT_DOUBLE_EQ(std::get<HBP>(m.flow).mu_max, 50.0);
+  ASSERT_TRUE(std::holds_alternative<MohrCoulomb>(m.yield));
+  EXPECT_NEAR(std::get<MohrCoulomb>(m.yield).tan_phi, 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(std::get<MohrCoulomb>(m.yield).pore_support, 0.25);
 }
 
 TEST(CaseReader, NothingThatMoves) {

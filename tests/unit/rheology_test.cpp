@@ -4,7 +4,7 @@
 #include "physics/material.hpp"
 #include "physics/pair_terms.hpp"
 #include "physics/phase_change.hpp"
-#include "physics/rheology.hpp"
+#include "rheology/formulas.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ TEST(Rheology, PlateauViscosityAtRest) {
 
 // (3.5) with phi = 40 degrees and c = 1 Pa, written with a positive a.
 TEST(Rheology, DruckerPragerCoefficients) {
-  const rheology::DruckerPrager dp = rheology::drucker_prager(40 * kDeg, 1.0);
+  const rheology::DruckerPragerCoefficients dp = rheology::drucker_prager(40 * kDeg, 1.0);
   const double s = std::sin(40 * kDeg), c = std::cos(40 * kDeg);
   EXPECT_NEAR(dp.a, 2 * std::sqrt(3.0) * s / (3 - s), 1e-15);
   EXPECT_NEAR(dp.k, 2 * std::sqrt(3.0) * c / (3 - s), 1e-15);
@@ -94,11 +94,9 @@ TEST(Rheology, BedMaterialPorePressureAndYield) {
   MaterialConfig c;
   c.name = "bed";
   c.density = 1650;
-  c.rheology = Rheology::HBP;
+  c.flow = HBP{};
   c.nu = 0.02;
-  c.yield = YieldCriterion::DruckerPrager;
-  c.phi_deg = 40;
-  c.cohesion = 1;
+  c.yield = DruckerPrager::make(40, 1);
   SedimentConfig sed;
   sed.saturation = 1.0;
   sed.saturated_density = 1750;
@@ -113,7 +111,7 @@ TEST(Rheology, BedMaterialPorePressureAndYield) {
   EXPECT_NEAR(lambda, 1000.0 / 1750.0, 1e-12);
   // unsoftened and softened Drucker-Prager
   EXPECT_NEAR(m.yield_stress(p, lambda, false), 0.944625 * p + 1.125760, 1e-3);
-  const rheology::DruckerPrager soft = rheology::drucker_prager(rheology::softened_friction(40 * kDeg, lambda), 1.0);
+  const rheology::DruckerPragerCoefficients soft = rheology::drucker_prager(rheology::softened_friction(40 * kDeg, lambda), 1.0);
   EXPECT_NEAR(m.yield_stress(p, lambda, true), soft.a * p + soft.k, 1e-9);
   EXPECT_LT(m.yield_stress(p, lambda, true), 0.6 * m.yield_stress(p, lambda, false));
   // who is softened: a yielding particle with pore pressure and debris in its support;

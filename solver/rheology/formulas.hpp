@@ -1,7 +1,8 @@
-// Herschel-Bulkley-Papanastasiou rheology (3.1)-(3.2) and the yield criteria
-// (Mohr-Coulomb for debris, Drucker-Prager (3.4)-(3.5) for the bed), with the
-// pore-pressure softening of the friction angle (3.9). Pure functions of scalars, so
-// they can be tested against their formulas in isolation.
+// The formulas behind the laws of this folder: Herschel-Bulkley-Papanastasiou rheology
+// (3.1)-(3.2) and the yield criteria (Mohr-Coulomb for debris, Drucker-Prager
+// (3.4)-(3.5) for the bed), with the pore-pressure softening of the friction angle
+// (3.9). Pure functions of scalars, so they can be tested against their formulas in
+// isolation.
 #pragma once
 
 #include "core/types.hpp"
@@ -18,7 +19,7 @@ inline Real papanastasiou_factor(Real x) {
 }
 
 // mu_eff = tau_y (1 - exp(-m g)) / g + K g^(n-1), g = sqrt(2 D:D) the equivalent shear
-// rate (MODEL.md). At g -> 0 the first term tends to m tau_y (3.6); for n < 1 the
+// rate (docs/model.md). At g -> 0 the first term tends to m tau_y (3.6); for n < 1 the
 // power-law term is evaluated at a floor shear rate to stay finite.
 inline Real effective_viscosity(Real shear_rate, Real tau_y, Real K, Real m, Real n) {
   constexpr Real kFloor = 1e-9;
@@ -50,19 +51,19 @@ inline Real mohr_coulomb(Real p, Real tan_phi, Real cohesion) {
 
 // Drucker-Prager coefficients (3.5), written with a positive a:
 //   a = 2 sqrt(3) sin(phi) / (3 - sin(phi)),  k = 2 sqrt(3) c cos(phi) / (3 - sin(phi)).
-struct DruckerPrager {
+struct DruckerPragerCoefficients {
   Real a = 0;
   Real k = 0;
 };
 
-inline DruckerPrager drucker_prager(Real phi_rad, Real cohesion) {
+inline DruckerPragerCoefficients drucker_prager(Real phi_rad, Real cohesion) {
   const Real s = std::sin(phi_rad);
   const Real denom = 3.0 - s;
   return {2.0 * std::sqrt(3.0) * s / denom, 2.0 * std::sqrt(3.0) * cohesion * std::cos(phi_rad) / denom};
 }
 
 // Drucker-Prager yield stress (3.4): tau_y = a p + k, p clamped at >= 0.
-inline Real drucker_prager_yield(Real p, const DruckerPrager& dp) { return dp.a * std::max(p, 0.0) + dp.k; }
+inline Real drucker_prager_yield(Real p, const DruckerPragerCoefficients& c) { return c.a * std::max(p, 0.0) + c.k; }
 
 // Softened friction angle (3.9): tan(phi) = (1 - lambda) tan(phi').
 inline Real softened_friction(Real phi_eff_rad, Real lambda) {

@@ -1,0 +1,159 @@
+// The force pass of the step: continuity (1.1) with density diffusion and the momentum
+// equation (1.2), gathered per particle. The viscous term and the artificial viscosity
+// are chosen once per pass (one std::visit outside the loop) and fixed at compile time
+// inside it.
+#pragma once
+
+#include "config/case_config.hpp"
+#include "core/domain.hpp"
+#include "core/kernel.hpp"
+#include "core/neighbour_list.hpp"
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "physics/material.hpp"
+#include "physics/pair_terms.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+namespace df {
+
+// The viscous term of (1.2).
+namespace viscous {
+struct None {};
+struct Morris {};        // with the particles' mu_eff (viscoplastic, viscous_operator: morris)
+struct StressTensor {};  // the paper's m_j (tau_i + tau_j)/(rho_i rho_j) grad W
+struct Laminar {};       // Lo & Shao, with the materials' nu
+}  // namespace viscous
+
+using ViscousTerm = std::variant<viscous::None, viscous::Morris, viscous::StressTensor, viscous::Laminar>;
+using ArtificialTerm = std::variant<std::false_type, std::true_type>;
+
+inline ViscousTerm viscous_term(const NumericsConfig& num, bool viscoplastic) {
+  if (viscoplastic)
+    return num.viscous_operator == ViscousOperator::Morris ? ViscousTerm{viscous::Morris{}}
+                                                           : ViscousTerm{viscous::StressTensor{}};
+  if (num.viscosity == ViscosityModel::Laminar) return viscous::Laminar{};
+  return viscous::None{};
+}
+
+struct ForceSettings {
+  const NumericsConfig* numerics = nullptr;
+  bool viscoplastic = false;  // some material is viscoplastic: viscous stress from mu_eff
+  Real eta2 = 0;              // 0.01 h^2
+};
+
+template <int D>
+void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
+                const std::vector<Material>& materials, const ForceSettings& set, const Vec<D>& g,
+                const Domain<D>& domain) {
+  const NumericsConfig& num = *set.numerics;
+  const Real h = kernel.h();
+  const Real eta2 = set.eta2;
+  // the physical viscous operators: a regulariser 100 times smaller than the 0.01 h^2 of
+  // the artificial terms (which weakens them by 1-2 % at r ~ dp); pressure keeps
+  // particles apart, so r^2 never comes near it
+  const Real eta2_visc = 1e-2 * eta2;
+  const DiffusionModel diff = num.delta > 0 ? num.diffusion : DiffusionModel::None;
+  const Real delta_h = num.delta * h;
+  // Fourtakas' hydrostatic density difference: gravity along a periodic axis is held
+  // by shear, not by a pressure gradient (a periodic axis cannot carry one)
+  Vec<D> g_hydro = g;
+  for (int a = 0; a < D; ++a)
+    if (domain.periodic[static_cast<std::size_t>(a)]) g_hydro[a] = 0;
+  const bool extrapolated = num.boundary == BoundaryModel::Extrapolated;
+  bool one_sound_speed = true, one_viscosity = true;
+  for (const auto& m : materials) {
+    one_sound_speed = one_sound_speed && m.eos.c0() == materials[0].eos.c0();
+    one_viscosity = one_viscosity && m.nu == materials[0].nu;
+  }
+  const ArtificialTerm artificial_term = num.alpha > 0 ? ArtificialTerm{std::true_type{}} : ArtificialTerm{};
+  std::visit(
+      [&](auto visc, auto artificial_flag) {
+        using V = decltype(visc);
+        constexpr bool artificial = decltype(artificial_flag)::value;
+        constexpr bool morris = std::is_same_v<V, viscous::Morris>;
+        constexpr bool tensor = std::is_same_v<V, viscous::StressTensor>;
+        constexpr bool laminar = std::is_same_v<V, viscous::Laminar>;
+        for_each_particle_balanced(P.size(), [&](std::size_t i) {
+          const Phase ph_i = P.phase[i];
+          const bool mobile_i = moves(ph_i);
+          const Vec<D> vi = P.v[i];
+          const Real rho_i = P.rho[i];
+          const Real inv_rho_i = P.inv_rho[i];
+          const Real p_i = P.p[i];
+          const std::uint8_t mat_i = P.material[i];
+          const Material& mi = materials[mat_i];
+          const Real c_i = mi.eos.c0();
+          const Mat<D> tau_i = tensor ? P.tau[i] : Mat<D>::Zero();
+          const Real mu_i = morris || tensor ? P.mu_eff[i] : 0.0;
+          // walls (boundary and static bed) take no diffusion from each other, only from
+          // moving particles of their material
+          const bool diffuses = diff != DiffusionModel::None && ph_i != Phase::Boundary;
+          if (!P.active[i] || (extrapolated && ph_i == Phase::Boundary)) {  // nothing to integrate
+            P.drho[i] = 0;
+            P.acc[i].setZero();
+            P.signal[i] = 0;
+            return;
+          }
+          const Real delta_h_c0 = delta_h * c_i;
+          const Real rho0_c2 = mi.eos.rho0() / (c_i * c_i);
+
+          Real drho = 0;
+          Vec<D> acc = Vec<D>::Zero();
+          Real signal = 0;
+          nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
+            const Phase ph_j = P.phase[j];
+            const bool mobile_j = moves(ph_j);
+            if (!mobile_i && !mobile_j) return;  // two walls: nothing happens
+            const Real F = kernel.gradient_factor(std::sqrt(r2));
+            const Vec<D> grad = F * r;
+            const Vec<D> v = vi - P.v[j];
+            const Real rho_j = P.rho[j];
+            const Real m_j = P.mass[j];
+            const Real inv_rho_j = P.inv_rho[j];
+            const Real V_j = m_j * inv_rho_j;
+
+            drho += terms::continuity<D>(rho_i, V_j, v, grad);  // (1.1)
+            if (diffuses && ph_j != Phase::Boundary && P.material[j] == mat_i) {
+              Real drho_ji = rho_j - rho_i;
+              if (diff == DiffusionModel::Fourtakas) drho_ji -= rho0_c2 * g_hydro.dot(-r);  // minus rho^H_ji
+              drho += terms::diffusion(delta_h_c0, drho_ji, F, r2, eta2, V_j);
+            }
+            if (!mobile_i) return;
+
+            const Real mu = terms::mu_ij<D>(h, v, r, r2, eta2);
+            signal = std::max(signal, std::abs(mu));
+            acc += terms::pressure<D>(m_j, p_i, P.p[j], inv_rho_i, inv_rho_j, grad);  // (1.2), pressure
+            if constexpr (morris) {
+              // (1.2), viscous term; a wall (boundary or static bed) mirrors mu_eff and shows
+              // its no-slip velocity
+              const Real mu_sum = mobile_j ? mu_i + P.mu_eff[j] : 2.0 * mu_i;
+              const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P.v_wall[j]);
+              acc += terms::morris_viscosity<D>(m_j, mu_sum, inv_rho_i, inv_rho_j, F, r2, eta2_visc, v_visc);
+            } else if constexpr (tensor) {
+              // (1.2) as the paper writes it; a wall mirrors the stress of the particle facing it
+              const Mat<D> tau_sum = mobile_j ? Mat<D>(tau_i + P.tau[j]) : Mat<D>(2.0 * tau_i);
+              acc += terms::stress<D>(m_j, tau_sum, inv_rho_i, inv_rho_j, grad);
+            } else if constexpr (laminar) {
+              const Real nu = one_viscosity ? mi.nu : 0.5 * (mi.nu + materials[P.material[j]].nu);
+              const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P.v_wall[j]);
+              acc += terms::laminar_viscosity<D>(m_j, nu, rho_i, rho_j, F, r2, eta2_visc, v_visc);
+            }
+            if constexpr (artificial) {
+              const Real c_bar = one_sound_speed ? c_i : 0.5 * (c_i + materials[P.material[j]].eos.c0());
+              acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + rho_j), mu, grad);
+            }
+          });
+          P.drho[i] = drho;
+          P.acc[i] = mobile_i ? Vec<D>(acc + g) : Vec<D>::Zero();
+          P.signal[i] = signal;
+        });
+      },
+      viscous_term(num, set.viscoplastic), artificial_term);
+}
+
+}  // namespace df

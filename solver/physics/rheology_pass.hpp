@@ -1,0 +1,70 @@
+// The rheology pass of the step: velocity gradient, strain rate (3.3), and each
+// particle's laws (rheology/laws.hpp): mu_eff (3.2), tau_y (3.4)-(3.9), lambda (3.8), the
+// yield flag of the phase change. A material's pair of laws is visited once per pass,
+// outside the particle loop.
+#pragma once
+
+#include "core/kernel.hpp"
+#include "core/neighbour_list.hpp"
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "physics/material.hpp"
+#include "physics/operators.hpp"
+#include "physics/pair_terms.hpp"
+
+#include <variant>
+#include <vector>
+
+namespace df {
+
+// Every non-boundary particle. Static sediment is evaluated too: its shear rate decides
+// whether it yields (section 3.1). A particle with no moving neighbour (not active) goes
+// through the same laws with zero shear rate.
+template <int D>
+void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
+                   const std::vector<Material>& materials, Real yield_ratio) {
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    const Material& mat = materials[k];
+    const LawContext context = mat.law_context(yield_ratio);
+    std::visit(
+        [&](const auto& flow, const auto& yield) {
+          for_each_particle_balanced(P.size(), [&](std::size_t i) {
+            if (P.material[i] != k) return;
+            const Phase ph = P.phase[i];
+            if (ph == Phase::Boundary) {
+              P.tau[i].setZero();
+              return;
+            }
+            RheologyInput in;
+            in.p = P.p[i];
+            in.bed_lambda = mat.bed_lambda(P.rho[i], in.p);
+            Mat<D> S = Mat<D>::Zero();
+            if (P.active[i]) {
+              // a moving particle sees the walls' no-slip velocity; a static bed particle
+              // the true velocities, which decide whether it yields
+              const bool mobile = moves(ph);
+              const VelocityGradient<D> grad_u =
+                  velocity_gradient(i, P, nlist, kernel, [&](std::size_t j) -> const Vec<D>& {
+                    return mobile && !moves(P.phase[j]) ? P.v_wall[j] : P.v[j];
+                  });
+              S = terms::deviatoric_strain_rate<D>(grad_u.L);
+              in.shear_rate = terms::equivalent_shear_rate<D>(S, grad_u.L.trace());
+              in.debris_neighbours = grad_u.fluid_neighbours;
+            }
+            const RheologyResult r = evaluate(flow, yield, context, in);
+            P.shear_rate[i] = in.shear_rate;
+            P.mu_eff[i] = r.mu_eff;
+            P.tau_y[i] = r.tau_y;
+            P.lambda[i] = r.lambda;
+            P.yielded[i] = r.yielded;
+            if (P.active[i])
+              P.tau[i] = 2.0 * r.mu_eff * S;  // (3.1)
+            else
+              P.tau[i].setZero();
+          });
+        },
+        mat.flow, mat.yield);
+  }
+}
+
+}  // namespace df

@@ -1,0 +1,15 @@
+// A constant yield stress (Bingham-like materials, the slump and Poiseuille tests).
+#pragma once
+
+#include "core/types.hpp"
+
+namespace df {
+
+struct ConstantYield {
+  Real tau_y = 0;  // Pa
+
+  Real stress(Real /*p*/, Real /*lambda*/, bool /*soften*/) const { return tau_y; }
+  Real lambda(Real bed_lambda) const { return bed_lambda; }
+};
+
+}  // namespace df

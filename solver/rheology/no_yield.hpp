@@ -1,0 +1,13 @@
+// No yield stress.
+#pragma once
+
+#include "core/types.hpp"
+
+namespace df {
+
+struct NoYield {
+  Real stress(Real /*p*/, Real /*lambda*/, bool /*soften*/) const { return 0.0; }
+  Real lambda(Real bed_lambda) const { return bed_lambda; }
+};
+
+}  // namespace df
