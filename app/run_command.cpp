@@ -13,7 +13,7 @@
 #include "run_log.hpp"
 #include "run_stats.hpp"
 #include "signals.hpp"
-#include "solver.hpp"
+#include "run/solver.hpp"
 #include "vtk/vtp_series_writer.hpp"
 
 #include <csignal>
@@ -146,7 +146,7 @@ int run_case(const RunOptions& opt) {
     Trigger ckpt_every;
     ckpt_every.steps = cfg.checkpoint.every_steps;
     ckpt_every.wall_seconds = cfg.checkpoint.every_seconds;
-    auto ckpt = std::make_unique<checkpoint::CheckpointSink>(solver, dir / "checkpoints", st.source, cfg.checkpoint.keep,
+    auto ckpt = std::make_unique<checkpoint::CheckpointSink>(dir / "checkpoints", st.source, cfg.checkpoint.keep,
                                                              [&](const std::string& f) { log.file_only("checkpoint " + f); });
     const checkpoint::CheckpointSink* checkpoints = ckpt.get();
     driver.add_sink(std::move(ckpt), ckpt_every, true);

@@ -6,7 +6,7 @@
 #include "config/case_error.hpp"
 #include "config/case_reader.hpp"
 #include "core/parallel.hpp"
-#include "solver.hpp"
+#include "run/solver.hpp"
 
 #include <sys/resource.h>
 

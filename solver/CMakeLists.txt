@@ -6,6 +6,9 @@ add_library(debrisflow_core STATIC
   core/particles.cpp
   diagnostics/bed_grid.cpp
   diagnostics/flow_diagnostics.cpp
+  state/checkpoint_state.cpp
+  state/guard.cpp
+  state/output_view.cpp
   run/driver.cpp
   setup/geometry.cpp
   setup/initial_state.cpp

@@ -3,16 +3,17 @@
 #include "config/case_error.hpp"
 #include "core/neighbour_list_impl.hpp"
 #include "core/parallel.hpp"
-#include "diagnostics/flow_diagnostics.hpp"
 #include "physics/force_pass.hpp"
+#include "physics/integrators.hpp"
 #include "physics/operators.hpp"
 #include "physics/phase_change.hpp"
 #include "physics/rheology_pass.hpp"
+#include "state/guard.hpp"
+#include "state/output_view.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -82,8 +83,8 @@ void Simulation<D>::step() {
   const bool removed = remove_escaped();          // particles that left the domain
   update_pressure();                              // Tait (1.4) for the new densities
   if (removed || nlist_.stale(P_.x)) rebuild_neighbours();  // Verlet lists, cell sort
-  time_ += info_.dt;
-  ++steps_;
+  counters_.time += info_.dt;
+  ++counters_.steps;
 }
 
 // Rates of change at the current state: rheology and yield, then the forces.
@@ -191,74 +192,21 @@ Real Simulation<D>::time_step() {
   return dt;
 }
 
-// Verlet: v^{n+1} = v^{n-1} + 2 dt F^n, x^{n+1} = x^n + dt v^n + dt^2 F^n / 2, the same
-// for density; every verlet_steps steps (and the first) an Euler step
-// v^{n+1} = v^n + dt F^n decouples the two chains. Walls evolve only their density,
-// which may not fall below rho_0 (so they never pull fluid in).
 template <int D>
 void Simulation<D>::verlet_update(Real dt) {
-  const bool euler = verlet_counter_ == 0;
-  verlet_counter_ = (verlet_counter_ + 1) % cfg_.numerics.verlet_steps;
-  const Real two_dt = 2.0 * dt, half_dt2 = 0.5 * dt * dt;
-  const Domain<D>& dom = grid_.domain();
-  for_each_particle(P_.size(), [&](std::size_t i) {
-    const Real rho_new = euler ? P_.rho[i] + dt * P_.drho[i] : P_.rho_prev[i] + two_dt * P_.drho[i];
-    P_.rho_prev[i] = P_.rho[i];
-    if (!moves(P_.phase[i])) {
-      P_.rho[i] = std::max(rho_new, materials_[P_.material[i]].eos.rho0());
-      return;
-    }
-    P_.rho[i] = rho_new;
-    const Vec<D> a = P_.acc[i];
-    const Vec<D> v_new = euler ? Vec<D>(P_.v[i] + dt * a) : Vec<D>(P_.v_prev[i] + two_dt * a);
-    const Vec<D> step = dt * P_.v[i] + half_dt2 * a;
-    P_.x[i] += step;
-    P_.disp[i] += step;
-    dom.wrap(P_.x[i]);
-    P_.v_prev[i] = P_.v[i];
-    P_.v[i] = v_new;
-  });
+  const bool euler = counters_.verlet_counter == 0;
+  counters_.verlet_counter = (counters_.verlet_counter + 1) % cfg_.numerics.verlet_steps;
+  df::verlet_update(P_, materials_, grid_.domain(), dt, euler);
 }
 
-// Symplectic predictor: x, v, rho to t^{n+1/2} with the rates at t^n; x^n, v^n and
-// rho^n are kept in x_start, v_prev and rho_prev for the corrector.
 template <int D>
 void Simulation<D>::symplectic_predict(Real dt) {
-  const Real half = 0.5 * dt;
-  for_each_particle(P_.size(), [&](std::size_t i) {
-    P_.rho_prev[i] = P_.rho[i];
-    P_.x_start[i] = P_.x[i];
-    P_.v_prev[i] = P_.v[i];
-    const Real rho_half = P_.rho[i] + half * P_.drho[i];
-    if (!moves(P_.phase[i])) {
-      P_.rho[i] = std::max(rho_half, materials_[P_.material[i]].eos.rho0());
-      return;
-    }
-    P_.rho[i] = rho_half;
-    P_.x[i] += half * P_.v[i];
-    P_.v[i] += half * P_.acc[i];
-  });
+  df::symplectic_predict(P_, materials_, dt);
 }
 
-// Symplectic corrector: v^{n+1} = v^n + dt F^{n+1/2}, x^{n+1} = x^n + dt (v^n + v^{n+1})/2,
-// rho^{n+1} = rho^n + dt R^{n+1/2}.
 template <int D>
 void Simulation<D>::symplectic_correct(Real dt) {
-  const Domain<D>& dom = grid_.domain();
-  for_each_particle(P_.size(), [&](std::size_t i) {
-    const Real rho_new = P_.rho_prev[i] + dt * P_.drho[i];
-    if (!moves(P_.phase[i])) {
-      P_.rho[i] = std::max(rho_new, materials_[P_.material[i]].eos.rho0());
-      return;
-    }
-    P_.rho[i] = rho_new;
-    const Vec<D> v_new = P_.v_prev[i] + dt * P_.acc[i];
-    const Vec<D> step = 0.5 * dt * (P_.v_prev[i] + v_new);
-    P_.x[i] = P_.x_start[i] + step;
-    P_.disp[i] += step;
-    dom.wrap(P_.x[i]);
-    P_.v[i] = v_new;
-  });
+  df::symplectic_correct(P_, materials_, grid_.domain(), dt);
 }
 
 // Phase change (section 3.1): a static bed particle that yields becomes mobile; a
@@ -289,12 +237,12 @@ bool Simulation<D>::release_gates() {
   const std::size_t n = P_.size();
   keep_.resize(n);
   const std::size_t out = reduce_sum<std::size_t>(n, 0, [&](std::size_t i) {
-    keep_[i] = P_.release_time[i] > time_ ? 1 : 0;
+    keep_[i] = P_.release_time[i] > counters_.time ? 1 : 0;
     return std::size_t{keep_[i] ? 0u : 1u};
   });
   if (out == 0) return false;
   P_.compact(keep_);
-  released_ += out;
+  counters_.released += out;
   gates_ = reduce_min<Real>(P_.size(), std::numeric_limits<Real>::infinity(),
                             [&](std::size_t i) { return P_.release_time[i]; }) < std::numeric_limits<Real>::infinity();
   return true;
@@ -312,116 +260,29 @@ bool Simulation<D>::remove_escaped() {
   info_.removed = out;
   if (out == 0) return false;
   P_.compact(keep_);
-  removed_ += out;
+  counters_.removed += out;
   return true;
 }
 
 template <int D>
-StateView Simulation<D>::view() {
-  StateView s;
-  s.diagnostics = flow_diagnostics<D>(*this);
-  if (bed_.cells() > 0) {
-    bed_.update(P_);
-    s.diagnostics.names.emplace_back("eroded_length");
-    s.diagnostics.values.push_back(bed_.eroded_length());
-    s.bed.dims = bed_.dims();
-    s.bed.origin = bed_.origin();
-    s.bed.cell = bed_.cell();
-    for (const auto& [name, field] : {std::pair{"initial_height", &bed_.initial_height()},
-                                      std::pair{"static_height", &bed_.static_height()},
-                                      std::pair{"erosion_depth", &bed_.erosion_depth()},
-                                      std::pair{"entrained_fraction", &bed_.entrained_fraction()}})
-      s.bed.fields.push_back({name, FieldType::Float64, 1, field->data()});
-  }
-  s.dimension = D;
-  s.dp = cfg_.dp;
-  s.count = P_.size();
-  s.time = time_;
-  s.step = steps_;
-  s.dt = info_.dt;
-  auto add = [&](const char* name, FieldType t, int comps, const void* data) { s.fields.push_back({name, t, comps, data}); };
-  add("position", FieldType::Float64, D, P_.x.data());
-  add("velocity", FieldType::Float64, D, P_.v.data());
-  add("density", FieldType::Float64, 1, P_.rho.data());
-  add("pressure", FieldType::Float64, 1, P_.p.data());
-  add("material", FieldType::UInt8, 1, P_.material.data());
-  add("state", FieldType::UInt8, 1, P_.phase.data());
-  add("id", FieldType::UInt32, 1, P_.id.data());
-  add("displacement", FieldType::Float64, D, P_.disp.data());
-  add("lambda", FieldType::Float64, 1, P_.lambda.data());
-  add("mu_eff", FieldType::Float64, 1, P_.mu_eff.data());
-  add("tau_y", FieldType::Float64, 1, P_.tau_y.data());
-  add("shear_rate", FieldType::Float64, 1, P_.shear_rate.data());
+StateView Simulation<D>::view() const {
+  StateView s = output_view<D>({P_, nlist_, materials_, bed_, cfg_.diagnostics, cfg_.dp, info_.dt, counters_});
+  s.snapshot = [this] { return save_state(); };
   return s;
 }
-
-namespace {
-
-template <class T>
-RawArray raw(const char* name, const std::vector<T>& v) {
-  RawArray a;
-  a.name = name;
-  a.element_size = sizeof(T);
-  a.count = v.size();
-  a.bytes.resize(v.size() * sizeof(T));
-  if (!v.empty()) std::memcpy(a.bytes.data(), v.data(), a.bytes.size());
-  return a;
-}
-
-template <class T>
-void unraw(const RawArray& a, std::vector<T>& v) {
-  if (a.element_size != sizeof(T) || a.bytes.size() != a.count * sizeof(T))
-    throw std::runtime_error("checkpoint array " + a.name + " has the wrong element size");
-  v.resize(a.count);
-  if (a.count) std::memcpy(static_cast<void*>(v.data()), a.bytes.data(), a.bytes.size());  // trivially copyable doubles
-}
-
-const RawArray& find_array(const SolverState& s, const std::string& name) {
-  for (const auto& a : s.arrays)
-    if (a.name == name) return a;
-  throw std::runtime_error("the checkpoint has no array " + name);
-}
-
-}  // namespace
 
 template <int D>
 SolverState Simulation<D>::save_state() const {
-  SolverState s;
-  s.dimension = D;
-  s.time = time_;
-  s.steps = steps_;
-  s.verlet_counter = verlet_counter_;
-  s.removed = removed_;
-  s.released = released_;
-  P_.visit_state([&](const char* name, const auto& field) { s.arrays.push_back(raw(name, field)); });
-  s.arrays.push_back(raw("neighbours_built_at", nlist_.built_at()));
-  if (bed_.cells() > 0) s.arrays.push_back(raw("bed_initial", bed_.initial_state()));
-  return s;
+  return df::save_state(P_, counters_, nlist_, bed_);
 }
 
 template <int D>
 void Simulation<D>::restore_state(const SolverState& s) {
-  if (s.dimension != D) throw std::runtime_error("the checkpoint is " + std::to_string(s.dimension) + "-D, the case " +
-                                                 std::to_string(D) + "-D");
-  P_.visit_state([&](const char* name, auto& field) { unraw(find_array(s, name), field); });
-  P_.resize_derived();
-  time_ = s.time;
-  steps_ = s.steps;
-  verlet_counter_ = static_cast<int>(s.verlet_counter);
-  removed_ = s.removed;
-  released_ = s.released;
+  const std::vector<Vec<D>> built = df::restore_state(s, P_, counters_, bed_);
   gates_ = false;
-  for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
-  if (bed_.cells() > 0) {
-    std::vector<Real> bed;
-    unraw(find_array(s, "bed_initial"), bed);
-    bed_.set_initial_state(bed);
-  }
+  for (Real t : P_.release_time) gates_ = gates_ || t < kInf;
   // the lists as they were: built from the positions of the last build, in the order
   // the particles were sorted then (so the sort below is the identity)
-  std::vector<Vec<D>> built;
-  unraw(find_array(s, "neighbours_built_at"), built);
-  if (built.size() != P_.size()) throw std::runtime_error("the checkpoint's neighbour positions do not match its particles");
   grid_.sort_order(built, order_);
   for (std::size_t k = 0; k < order_.size(); ++k)
     if (order_[k] != k) throw std::runtime_error("the checkpoint's particles are not in cell order");
@@ -433,36 +294,7 @@ void Simulation<D>::restore_state(const SolverState& s) {
 
 template <int D>
 std::string Simulation<D>::guard_violation() const {
-  const GuardConfig& g = cfg_.guard;
-  if (!g.enabled) return {};
-  const std::size_t n = P_.size();
-  const Real speed2 = std::pow(g.speed_factor * expected_max_speed_, 2);
-  enum Why : int { None = 0, NonFinite, Density, Speed };
-  const auto why = [&](std::size_t i) -> int {
-    if (!P_.x[i].allFinite() || !P_.v[i].allFinite() || !std::isfinite(P_.rho[i]) || !std::isfinite(P_.p[i]))
-      return NonFinite;
-    if (std::abs(P_.rho[i] / materials_[P_.material[i]].eos.rho0() - 1) > g.density_band) return Density;
-    if (moves(P_.phase[i]) && P_.v[i].squaredNorm() > speed2) return Speed;
-    return None;
-  };
-  const std::size_t none = std::numeric_limits<std::size_t>::max();
-  const std::size_t bad = reduce_min<std::size_t>(n, none, [&](std::size_t i) { return why(i) ? i : none; });
-  if (bad == none) return {};
-  const Material& mat = materials_[P_.material[bad]];
-  std::ostringstream msg;
-  msg << "guard: step " << steps_ << ", t = " << time_ << " s: particle " << P_.id[bad] << " ("
-      << phase_name(P_.phase[bad]) << ", material " << mat.name << ") ";
-  switch (why(bad)) {
-    case NonFinite: msg << "has a non-finite position, velocity or density"; break;
-    case Density:
-      msg << "has density " << P_.rho[bad] << " kg/m^3, outside " << mat.eos.rho0() << " +- "
-          << 100 * g.density_band << " % (guard.density_band)";
-      break;
-    default:
-      msg << "moves at " << P_.v[bad].norm() << " m/s, over " << g.speed_factor << " x the expected "
-          << expected_max_speed_ << " m/s (guard.speed_factor)";
-  }
-  return msg.str();
+  return df::guard_violation(cfg_.guard, P_, materials_, expected_max_speed_, counters_);
 }
 
 template class Simulation<2>;

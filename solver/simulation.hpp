@@ -11,7 +11,8 @@
 #include "diagnostics/bed_grid.hpp"
 #include "physics/material.hpp"
 #include "setup/initial_state.hpp"
-#include "solver.hpp"
+#include "state/checkpoint_state.hpp"
+#include "run/solver.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -26,20 +27,20 @@ class Simulation final : public Solver {
 
   void step() override;
 
-  Real time() const override { return time_; }
-  std::uint64_t step_count() const override { return steps_; }
+  Real time() const override { return counters_.time; }
+  std::uint64_t step_count() const override { return counters_.steps; }
   std::size_t particle_count() const override { return P_.size(); }
-  std::size_t removed_count() const override { return removed_; }
-  std::size_t released_count() const { return released_; }
+  std::size_t removed_count() const override { return counters_.removed; }
+  std::size_t released_count() const { return counters_.released; }
   const StepInfo& last_step() const override { return info_; }
   const CaseConfig& config() const override { return cfg_; }
   int dimension() const override { return D; }
   Real smoothing_length() const override { return kernel_.h(); }
   std::vector<std::string> setup_notes() const override { return notes_; }
-  StateView view() override;
-  SolverState save_state() const override;
+  StateView view() const override;  // state/output_view.hpp
+  SolverState save_state() const override;  // state/checkpoint_state.hpp
   void restore_state(const SolverState& state) override;
-  std::string guard_violation() const override;
+  std::string guard_violation() const override;  // state/guard.hpp
 
   const Particles<D>& particles() const { return P_; }
   const std::vector<Material>& materials() const { return materials_; }
@@ -86,11 +87,7 @@ class Simulation final : public Solver {
   bool viscous_walls_ = false;  // physical viscosity: walls need their no-slip velocity
   std::vector<std::string> notes_;
 
-  Real time_ = 0;
-  std::uint64_t steps_ = 0;
-  int verlet_counter_ = 0;
-  std::size_t removed_ = 0;
-  std::size_t released_ = 0;  // gate particles removed
+  StepCounters counters_;
   bool gates_ = false;        // some particle waits for its release
   StepInfo info_;
 

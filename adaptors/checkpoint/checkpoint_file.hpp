@@ -7,7 +7,7 @@
 // command-line overrides, and every state array (name, element size, count, bytes).
 #pragma once
 
-#include "solver.hpp"
+#include "run/solver.hpp"
 
 #include <cstdint>
 #include <filesystem>

@@ -1,6 +1,6 @@
 // Output sink that writes checkpoints of the solver into <run>/checkpoints/ when its
 // trigger fires (every N steps, every T seconds of wall time, and at the end or a
-// stop), keeping the newest `keep`.
+// stop), keeping the newest `keep`. The state comes from the view's snapshot().
 #pragma once
 
 #include "checkpoint/checkpoint_file.hpp"
@@ -13,7 +13,7 @@ namespace df::checkpoint {
 
 class CheckpointSink final : public OutputSink {
  public:
-  CheckpointSink(const Solver& solver, std::filesystem::path dir, CaseSource source, int keep,
+  CheckpointSink(std::filesystem::path dir, CaseSource source, int keep,
                  std::function<void(const std::string&)> note);
   std::string name() const override { return "checkpoint"; }
   void write(const StateView& state) override;
@@ -21,7 +21,6 @@ class CheckpointSink final : public OutputSink {
   const std::filesystem::path& last() const { return last_; }
 
  private:
-  const Solver& solver_;
   std::filesystem::path dir_;
   CaseSource source_;
   int keep_;

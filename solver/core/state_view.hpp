@@ -2,11 +2,14 @@
 // scalars. No I/O here; sinks (VTK, Catalyst, CSV) live in adaptors/.
 #pragma once
 
+#include "core/solver_state.hpp"
 #include "core/types.hpp"
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,6 +49,11 @@ struct StateView {
   std::vector<FieldView> fields;  // "position" first
   DiagnosticsView diagnostics;
   BedView bed;
+  // The full state for checkpoints, built when a sink asks for it.
+  std::function<SolverState()> snapshot;
+  // What the view computed and owns (the bed fields); the particle fields point into the
+  // solver.
+  std::shared_ptr<const void> owned;
 
   const FieldView* find(const std::string& name) const {
     for (const auto& f : fields)

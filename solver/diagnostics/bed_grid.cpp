@@ -46,7 +46,6 @@ BedGrid<D>::BedGrid(const Particles<D>& P, Real dp, Real cell) : dp_(dp), cell_(
     initial_[k] = std::isnan(initial_[k]) ? z + 0.5 * dp : std::max(initial_[k], z + 0.5 * dp);
     ++initial_count_[k];
   }
-  update(P);
 }
 
 template <int D>
@@ -58,10 +57,11 @@ int BedGrid<D>::index_of(const Vec<D>& x) const {
 }
 
 template <int D>
-void BedGrid<D>::update(const Particles<D>& P) {
-  if (cells() == 0) return;
+BedFields BedGrid<D>::current(const Particles<D>& P) const {
+  BedFields f;
+  if (cells() == 0) return f;
   const std::size_t n = cells();
-  static_ = base_;
+  f.static_height = base_;
   std::vector<int> moved(n, 0);
   const Real dp2 = dp_ * dp_;
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -74,21 +74,23 @@ void BedGrid<D>::update(const Particles<D>& P) {
       if (x[1] < y0_ || x[1] >= y0_ + ny_ * cell_) continue;
     const auto k = static_cast<std::size_t>(index_of(x));
     if (std::isnan(base_[k])) continue;
-    static_[k] = std::max(static_[k], x[D - 1] + 0.5 * dp_);
+    f.static_height[k] = std::max(f.static_height[k], x[D - 1] + 0.5 * dp_);
   }
-  erosion_.resize(n);
-  entrained_.resize(n);
+  f.erosion_depth.resize(n);
+  f.entrained_fraction.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    erosion_[k] = initial_[k] - static_[k];
-    entrained_[k] = initial_count_[k] > 0 ? static_cast<Real>(moved[k]) / initial_count_[k] : kNaN;
+    f.erosion_depth[k] = initial_[k] - f.static_height[k];
+    f.entrained_fraction[k] = initial_count_[k] > 0 ? static_cast<Real>(moved[k]) / initial_count_[k] : kNaN;
   }
+  return f;
 }
 
 template <int D>
-std::vector<Real> BedGrid<D>::centre_line() const {
+std::vector<Real> BedGrid<D>::centre_line(const BedFields& f) const {
   std::vector<Real> out(static_cast<std::size_t>(nx_));
   const int j = ny_ / 2;
-  for (int i = 0; i < nx_; ++i) out[static_cast<std::size_t>(i)] = erosion_[static_cast<std::size_t>(j * nx_ + i)];
+  for (int i = 0; i < nx_; ++i)
+    out[static_cast<std::size_t>(i)] = f.erosion_depth[static_cast<std::size_t>(j * nx_ + i)];
   return out;
 }
 
@@ -110,14 +112,14 @@ void BedGrid<D>::set_initial_state(const std::vector<Real>& s) {
 }
 
 template <int D>
-Real BedGrid<D>::eroded_length() const {
+Real BedGrid<D>::eroded_length(const BedFields& f) const {
   if (cells() == 0) return 0;
   const int j = ny_ / 2;
   int count = 0;
   for (int i = 0; i < nx_; ++i) {
     const auto k = static_cast<std::size_t>(j * nx_ + i);
     if (std::isnan(initial_[k])) continue;
-    if (erosion_[k] > 0.5 * (initial_[k] - base_[k])) ++count;
+    if (f.erosion_depth[k] > 0.5 * (initial_[k] - base_[k])) ++count;
   }
   return count * cell_;
 }

@@ -16,6 +16,13 @@
 
 namespace df {
 
+// The grid's fields now, computed from the particles (BedGrid::current).
+struct BedFields {
+  std::vector<Real> static_height;
+  std::vector<Real> erosion_depth;
+  std::vector<Real> entrained_fraction;
+};
+
 template <int D>
 class BedGrid {
  public:
@@ -31,20 +38,17 @@ class BedGrid {
   std::vector<Real> initial_state() const;
   void set_initial_state(const std::vector<Real>& state);
 
-  // Recomputes the current fields from the particles.
-  void update(const Particles<D>& P);
+  // The current fields, computed from the particles (the grid itself does not change).
+  BedFields current(const Particles<D>& P) const;
 
   const std::vector<Real>& initial_height() const { return initial_; }
-  const std::vector<Real>& static_height() const { return static_; }
-  const std::vector<Real>& erosion_depth() const { return erosion_; }
-  const std::vector<Real>& entrained_fraction() const { return entrained_; }
 
   // Centre-line erosion depth profile along x (the middle row in 3-D).
-  std::vector<Real> centre_line() const;
+  std::vector<Real> centre_line(const BedFields& f) const;
 
   // Length along x of the centre row's cells eroded by more than half their initial
   // thickness (m).
-  Real eroded_length() const;
+  Real eroded_length(const BedFields& f) const;
 
  private:
   int index_of(const Vec<D>& x) const;
@@ -55,9 +59,6 @@ class BedGrid {
   std::vector<Real> base_;        // bottom of the bed per cell
   std::vector<Real> initial_;
   std::vector<int> initial_count_;
-  std::vector<Real> static_;
-  std::vector<Real> erosion_;
-  std::vector<Real> entrained_;
 };
 
 }  // namespace df

@@ -1,7 +1,6 @@
 #include "diagnostics/flow_diagnostics.hpp"
 
 #include "core/parallel.hpp"
-#include "simulation.hpp"
 
 #include <cmath>
 #include <limits>
@@ -16,10 +15,9 @@ std::string gauge_name(const char* prefix, Real x) {
 }
 
 template <int D>
-DiagnosticsView flow_diagnostics(const Simulation<D>& sim) {
-  const DiagnosticsConfig& cfg = sim.config().diagnostics;
+DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,
+                                 const std::vector<Material>& mats, Real dp, std::size_t removed) {
   const int min_neighbours = cfg.front_min_neighbours;
-  const Particles<D>& P = sim.particles();
   const std::size_t n = P.size();
   const auto flowing = [&](std::size_t i) { return moves(P.phase[i]); };
 
@@ -31,15 +29,14 @@ DiagnosticsView flow_diagnostics(const Simulation<D>& sim) {
   const Real front = reduce_max<Real>(n, lowest, [&](std::size_t i) {
     if (!flowing(i)) return lowest;
     int count = 0;
-    sim.neighbours().for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real) { count += flowing(j); });
+    nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real) { count += flowing(j); });
     return count >= min_neighbours ? P.x[i][0] : lowest;
   });
   const std::size_t n_flowing = reduce_sum<std::size_t>(n, 0, [&](std::size_t i) { return std::size_t{flowing(i)}; });
   const std::size_t n_mobile = reduce_sum<std::size_t>(
       n, 0, [&](std::size_t i) { return std::size_t{P.phase[i] == Phase::SedimentMobile}; });
   // entrained: bed sediment displaced more than one spacing from where it lay
-  const Real dp2 = sim.dp() * sim.dp();
-  const auto& mats = sim.materials();
+  const Real dp2 = dp * dp;
   const Real entrained = reduce_sum<Real>(n, 0.0, [&](std::size_t i) {
     if (!is_sediment(P.phase[i]) || P.disp[i].squaredNorm() <= dp2) return 0.0;
     return P.mass[i] / mats[P.material[i]].eos.rho0();
@@ -55,15 +52,15 @@ DiagnosticsView flow_diagnostics(const Simulation<D>& sim) {
   add("particles", static_cast<Real>(n));
   add("flowing", static_cast<Real>(n_flowing));
   add("mobile_sediment", static_cast<Real>(n_mobile));
-  add("removed", static_cast<Real>(sim.removed_count()));
+  add("removed", static_cast<Real>(removed));
   add("kinetic_energy", kinetic);
   add("max_speed", vmax);
   add("front_x", front == lowest ? std::numeric_limits<Real>::quiet_NaN() : front);
   add("entrained_volume", entrained);
   add("max_sediment_displacement", max_sediment_disp);
 
-  const Real w = cfg.gauge_width > 0 ? cfg.gauge_width : 4 * sim.dp();
-  const Real band = cfg.centre_half_width > 0 ? cfg.centre_half_width : 4 * sim.dp();
+  const Real w = cfg.gauge_width > 0 ? cfg.gauge_width : 4 * dp;
+  const Real band = cfg.centre_half_width > 0 ? cfg.centre_half_width : 4 * dp;
   for (const Real xg : cfg.gauges) {
     const auto in_window = [&](const Vec<D>& x) {
       if (std::abs(x[0] - xg) >= 0.5 * w) return false;
@@ -85,7 +82,7 @@ DiagnosticsView flow_diagnostics(const Simulation<D>& sim) {
     const Sum basal = reduce_sum<Sum>(n, Sum{}, [&](std::size_t i) {
       if (moves(P.phase[i]) || !in_window(P.x[i])) return Sum{};
       bool touches = false;
-      sim.neighbours().for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real) { touches = touches || flowing(j); });
+      nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real) { touches = touches || flowing(j); });
       return touches ? Sum{P.p[i], 1} : Sum{};
     });
     add(gauge_name("h", xg).c_str(), volume / area);
@@ -94,7 +91,9 @@ DiagnosticsView flow_diagnostics(const Simulation<D>& sim) {
   return d;
 }
 
-template DiagnosticsView flow_diagnostics<2>(const Simulation<2>&);
-template DiagnosticsView flow_diagnostics<3>(const Simulation<3>&);
+template DiagnosticsView flow_diagnostics<2>(const DiagnosticsConfig&, const Particles<2>&, const NeighbourList<2>&,
+                                             const std::vector<Material>&, Real, std::size_t);
+template DiagnosticsView flow_diagnostics<3>(const DiagnosticsConfig&, const Particles<3>&, const NeighbourList<3>&,
+                                             const std::vector<Material>&, Real, std::size_t);
 
 }  // namespace df

@@ -2,14 +2,17 @@
 // by adaptors/csv and published to Catalyst by adaptors/catalyst).
 #pragma once
 
+#include "config/case_config.hpp"
+#include "core/neighbour_list.hpp"
+#include "core/particles.hpp"
 #include "core/state_view.hpp"
+#include "physics/material.hpp"
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace df {
-
-template <int D>
-class Simulation;
 
 // Flowing material: fluid and mobile sediment. The front is the farthest position
 // along +x of a flowing particle with at least `min_neighbours` flowing neighbours in
@@ -19,8 +22,10 @@ class Simulation;
 // flowing material in the window |x - x_g| < w/2, across the centre band in 3-D, per unit
 // area) and the basal normal stress sigma_<x_g> (mean pressure of the wall particles in
 // the window that touch flowing material).
+// `removed`: particles that have left the domain so far.
 template <int D>
-DiagnosticsView flow_diagnostics(const Simulation<D>& sim);
+DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,
+                                 const std::vector<Material>& materials, Real dp, std::size_t removed);
 
 // Name of a gauge's column: h_32, sigma_2.5
 std::string gauge_name(const char* prefix, Real x);

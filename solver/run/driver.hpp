@@ -3,7 +3,7 @@
 // knows nothing else about them.
 #pragma once
 
-#include "solver.hpp"
+#include "run/solver.hpp"
 
 #include <atomic>
 #include <cstdint>

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "config/case_config.hpp"
+#include "core/solver_state.hpp"
 #include "core/state_view.hpp"
 
 #include <cstdint>
@@ -25,25 +26,6 @@ struct StepInfo {
   std::size_t deposited = 0;  // mobile -> static sediment in this step
 };
 
-// The complete state of a run as raw arrays and scalars: what a checkpoint holds.
-struct RawArray {
-  std::string name;
-  std::size_t element_size = 0;
-  std::size_t count = 0;
-  std::vector<char> bytes;
-};
-
-struct SolverState {
-  int dimension = 0;
-  Real time = 0;
-  std::uint64_t steps = 0;
-  std::int64_t verlet_counter = 0;
-  std::uint64_t removed = 0;
-  std::uint64_t released = 0;
-  std::vector<RawArray> arrays;  // every particle state field, the neighbour-list build
-                                 // positions and the bed grid's initial state
-};
-
 class Solver {
  public:
   virtual ~Solver() = default;
@@ -60,9 +42,9 @@ class Solver {
   // Lines describing what set-up chose (sound speeds, h, counts), for the log.
   virtual std::vector<std::string> setup_notes() const = 0;
 
-  // The current state for output sinks, with the diagnostics evaluated now. Valid
-  // until the next step().
-  virtual StateView view() = 0;
+  // The current state for output sinks, with the diagnostics evaluated now; changes
+  // nothing. Valid until the next step().
+  virtual StateView view() const = 0;
 
   // Everything needed to continue the run bitwise as if it had not stopped.
   virtual SolverState save_state() const = 0;

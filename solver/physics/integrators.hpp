@@ -1,0 +1,82 @@
+// The time integrators of the step: the paper's Verlet scheme and the symplectic
+// predictor-corrector, as updates of the particles from their rates.
+#pragma once
+
+#include "core/domain.hpp"
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "physics/material.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace df {
+
+// Verlet: v^{n+1} = v^{n-1} + 2 dt F^n, x^{n+1} = x^n + dt v^n + dt^2 F^n / 2, the same
+// for density; with `euler` (every verlet_steps steps, and the first) an Euler step
+// v^{n+1} = v^n + dt F^n decouples the two chains. Walls evolve only their density,
+// which may not fall below rho_0 (so they never pull fluid in).
+template <int D>
+void verlet_update(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& dom, Real dt,
+                   bool euler) {
+  const Real two_dt = 2.0 * dt, half_dt2 = 0.5 * dt * dt;
+  for_each_particle(P.size(), [&](std::size_t i) {
+    const Real rho_new = euler ? P.rho[i] + dt * P.drho[i] : P.rho_prev[i] + two_dt * P.drho[i];
+    P.rho_prev[i] = P.rho[i];
+    if (!moves(P.phase[i])) {
+      P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
+      return;
+    }
+    P.rho[i] = rho_new;
+    const Vec<D> a = P.acc[i];
+    const Vec<D> v_new = euler ? Vec<D>(P.v[i] + dt * a) : Vec<D>(P.v_prev[i] + two_dt * a);
+    const Vec<D> step = dt * P.v[i] + half_dt2 * a;
+    P.x[i] += step;
+    P.disp[i] += step;
+    dom.wrap(P.x[i]);
+    P.v_prev[i] = P.v[i];
+    P.v[i] = v_new;
+  });
+}
+
+// Symplectic predictor: x, v, rho to t^{n+1/2} with the rates at t^n; x^n, v^n and
+// rho^n are kept in x_start, v_prev and rho_prev for the corrector.
+template <int D>
+void symplectic_predict(Particles<D>& P, const std::vector<Material>& materials, Real dt) {
+  const Real half = 0.5 * dt;
+  for_each_particle(P.size(), [&](std::size_t i) {
+    P.rho_prev[i] = P.rho[i];
+    P.x_start[i] = P.x[i];
+    P.v_prev[i] = P.v[i];
+    const Real rho_half = P.rho[i] + half * P.drho[i];
+    if (!moves(P.phase[i])) {
+      P.rho[i] = std::max(rho_half, materials[P.material[i]].eos.rho0());
+      return;
+    }
+    P.rho[i] = rho_half;
+    P.x[i] += half * P.v[i];
+    P.v[i] += half * P.acc[i];
+  });
+}
+
+// Symplectic corrector: v^{n+1} = v^n + dt F^{n+1/2}, x^{n+1} = x^n + dt (v^n + v^{n+1})/2,
+// rho^{n+1} = rho^n + dt R^{n+1/2}.
+template <int D>
+void symplectic_correct(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& dom, Real dt) {
+  for_each_particle(P.size(), [&](std::size_t i) {
+    const Real rho_new = P.rho_prev[i] + dt * P.drho[i];
+    if (!moves(P.phase[i])) {
+      P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
+      return;
+    }
+    P.rho[i] = rho_new;
+    const Vec<D> v_new = P.v_prev[i] + dt * P.acc[i];
+    const Vec<D> step = 0.5 * dt * (P.v_prev[i] + v_new);
+    P.x[i] = P.x_start[i] + step;
+    P.disp[i] += step;
+    dom.wrap(P.x[i]);
+    P.v[i] = v_new;
+  });
+}
+
+}  // namespace df

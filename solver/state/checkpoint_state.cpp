@@ -1,0 +1,82 @@
+#include "state/checkpoint_state.hpp"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace df {
+
+namespace {
+
+template <class T>
+RawArray raw(const char* name, const std::vector<T>& v) {
+  RawArray a;
+  a.name = name;
+  a.element_size = sizeof(T);
+  a.count = v.size();
+  a.bytes.resize(v.size() * sizeof(T));
+  if (!v.empty()) std::memcpy(a.bytes.data(), v.data(), a.bytes.size());
+  return a;
+}
+
+template <class T>
+void unraw(const RawArray& a, std::vector<T>& v) {
+  if (a.element_size != sizeof(T) || a.bytes.size() != a.count * sizeof(T))
+    throw std::runtime_error("checkpoint array " + a.name + " has the wrong element size");
+  v.resize(a.count);
+  if (a.count) std::memcpy(static_cast<void*>(v.data()), a.bytes.data(), a.bytes.size());  // trivially copyable
+}
+
+const RawArray& find_array(const SolverState& s, const std::string& name) {
+  for (const auto& a : s.arrays)
+    if (a.name == name) return a;
+  throw std::runtime_error("the checkpoint has no array " + name);
+}
+
+}  // namespace
+
+template <int D>
+SolverState save_state(const Particles<D>& P, const StepCounters& c, const NeighbourList<D>& nlist,
+                       const BedGrid<D>& bed) {
+  SolverState s;
+  s.dimension = D;
+  s.time = c.time;
+  s.steps = c.steps;
+  s.verlet_counter = c.verlet_counter;
+  s.removed = c.removed;
+  s.released = c.released;
+  P.visit_state([&](const char* name, const auto& field) { s.arrays.push_back(raw(name, field)); });
+  s.arrays.push_back(raw("neighbours_built_at", nlist.built_at()));
+  if (bed.cells() > 0) s.arrays.push_back(raw("bed_initial", bed.initial_state()));
+  return s;
+}
+
+template <int D>
+std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCounters& c, BedGrid<D>& bed) {
+  if (s.dimension != D)
+    throw std::runtime_error("the checkpoint is " + std::to_string(s.dimension) + "-D, the case " + std::to_string(D) +
+                             "-D");
+  P.visit_state([&](const char* name, auto& field) { unraw(find_array(s, name), field); });
+  P.resize_derived();
+  c.time = s.time;
+  c.steps = s.steps;
+  c.verlet_counter = static_cast<int>(s.verlet_counter);
+  c.removed = s.removed;
+  c.released = s.released;
+  if (bed.cells() > 0) {
+    std::vector<Real> initial;
+    unraw(find_array(s, "bed_initial"), initial);
+    bed.set_initial_state(initial);
+  }
+  std::vector<Vec<D>> built;
+  unraw(find_array(s, "neighbours_built_at"), built);
+  if (built.size() != P.size()) throw std::runtime_error("the checkpoint's neighbour positions do not match its particles");
+  return built;
+}
+
+template SolverState save_state<2>(const Particles<2>&, const StepCounters&, const NeighbourList<2>&, const BedGrid<2>&);
+template SolverState save_state<3>(const Particles<3>&, const StepCounters&, const NeighbourList<3>&, const BedGrid<3>&);
+template std::vector<Vec<2>> restore_state<2>(const SolverState&, Particles<2>&, StepCounters&, BedGrid<2>&);
+template std::vector<Vec<3>> restore_state<3>(const SolverState&, Particles<3>&, StepCounters&, BedGrid<3>&);
+
+}  // namespace df

@@ -1,0 +1,54 @@
+#include "state/output_view.hpp"
+
+#include "diagnostics/flow_diagnostics.hpp"
+
+#include <memory>
+#include <utility>
+
+namespace df {
+
+template <int D>
+StateView output_view(const OutputSources<D>& in) {
+  const Particles<D>& P = in.particles;
+  StateView s;
+  s.diagnostics = flow_diagnostics<D>(in.diagnostics, P, in.neighbours, in.materials, in.dp, in.counters.removed);
+  if (in.bed.cells() > 0) {
+    std::shared_ptr<const BedFields> fields = std::make_shared<const BedFields>(in.bed.current(P));
+    s.diagnostics.names.emplace_back("eroded_length");
+    s.diagnostics.values.push_back(in.bed.eroded_length(*fields));
+    s.bed.dims = in.bed.dims();
+    s.bed.origin = in.bed.origin();
+    s.bed.cell = in.bed.cell();
+    for (const auto& [name, field] : {std::pair{"initial_height", &in.bed.initial_height()},
+                                      std::pair{"static_height", &fields->static_height},
+                                      std::pair{"erosion_depth", &fields->erosion_depth},
+                                      std::pair{"entrained_fraction", &fields->entrained_fraction}})
+      s.bed.fields.push_back({name, FieldType::Float64, 1, field->data()});
+    s.owned = std::move(fields);
+  }
+  s.dimension = D;
+  s.dp = in.dp;
+  s.count = P.size();
+  s.time = in.counters.time;
+  s.step = in.counters.steps;
+  s.dt = in.dt;
+  auto add = [&](const char* name, FieldType t, int comps, const void* data) { s.fields.push_back({name, t, comps, data}); };
+  add("position", FieldType::Float64, D, P.x.data());
+  add("velocity", FieldType::Float64, D, P.v.data());
+  add("density", FieldType::Float64, 1, P.rho.data());
+  add("pressure", FieldType::Float64, 1, P.p.data());
+  add("material", FieldType::UInt8, 1, P.material.data());
+  add("state", FieldType::UInt8, 1, P.phase.data());
+  add("id", FieldType::UInt32, 1, P.id.data());
+  add("displacement", FieldType::Float64, D, P.disp.data());
+  add("lambda", FieldType::Float64, 1, P.lambda.data());
+  add("mu_eff", FieldType::Float64, 1, P.mu_eff.data());
+  add("tau_y", FieldType::Float64, 1, P.tau_y.data());
+  add("shear_rate", FieldType::Float64, 1, P.shear_rate.data());
+  return s;
+}
+
+template StateView output_view<2>(const OutputSources<2>&);
+template StateView output_view<3>(const OutputSources<3>&);
+
+}  // namespace df

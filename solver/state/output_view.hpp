@@ -1,0 +1,33 @@
+// What output sinks see of a simulation (core/state_view.hpp): its particle fields,
+// the flow diagnostics and the bed grid evaluated now. Reads the simulation and changes
+// nothing; the view owns what it computed.
+#pragma once
+
+#include "config/case_config.hpp"
+#include "core/neighbour_list.hpp"
+#include "core/particles.hpp"
+#include "core/state_view.hpp"
+#include "diagnostics/bed_grid.hpp"
+#include "physics/material.hpp"
+#include "state/checkpoint_state.hpp"
+
+#include <vector>
+
+namespace df {
+
+template <int D>
+struct OutputSources {
+  const Particles<D>& particles;
+  const NeighbourList<D>& neighbours;
+  const std::vector<Material>& materials;
+  const BedGrid<D>& bed;
+  const DiagnosticsConfig& diagnostics;
+  Real dp = 0;
+  Real dt = 0;  // the last step's
+  StepCounters counters;
+};
+
+template <int D>
+StateView output_view(const OutputSources<D>& in);
+
+}  // namespace df
