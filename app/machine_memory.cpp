@@ -1,6 +1,6 @@
 #include "machine_memory.hpp"
 
-#include "config/case_error.hpp"
+#include "yaml/case_error.hpp"
 
 #include <cstdint>
 #include <fstream>

@@ -1,7 +1,7 @@
 #include "run_command.hpp"
 
 #include "checkpoint/checkpoint_sink.hpp"
-#include "config/case_error.hpp"
+#include "yaml/case_error.hpp"
 #include "config/case_reader.hpp"
 #include "core/parallel.hpp"
 #include "csv/diagnostics_csv.hpp"

@@ -3,7 +3,7 @@
 // particles (fluid + boundary), steps, wall time, particle-steps per second,
 // microseconds per particle-step, peak memory and bytes per particle. No output is
 // written; the set-up is not timed.
-#include "config/case_error.hpp"
+#include "yaml/case_error.hpp"
 #include "config/case_reader.hpp"
 #include "core/parallel.hpp"
 #include "run/solver.hpp"

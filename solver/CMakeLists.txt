@@ -1,19 +1,27 @@
 # The core: plain C++/OpenMP with Eigen and yaml-cpp. No VTK or ParaView here.
 add_library(debrisflow_core STATIC
   config/case_reader.cpp
-  config/yaml_map.cpp
+  config/material_reader.cpp
   core/cell_grid.cpp
   core/particles.cpp
   diagnostics/bed_grid.cpp
   diagnostics/flow_diagnostics.cpp
-  state/checkpoint_state.cpp
-  state/guard.cpp
-  state/output_view.cpp
   run/driver.cpp
   setup/geometry.cpp
   setup/initial_state.cpp
   setup/run_estimate.cpp
+  shapes/box.cpp
+  shapes/channel.cpp
+  shapes/flume.cpp
+  shapes/polygon.cpp
+  shapes/registry.cpp
+  shapes/wall.cpp
   simulation.cpp
+  state/checkpoint_state.cpp
+  state/guard.cpp
+  state/output_view.cpp
+  yaml/document.cpp
+  yaml/yaml_map.cpp
 )
 add_library(debrisflow::core ALIAS debrisflow_core)
 target_include_directories(debrisflow_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,6 @@
 #include "simulation.hpp"
 
-#include "config/case_error.hpp"
+#include "yaml/case_error.hpp"
 #include "core/neighbour_list_impl.hpp"
 #include "core/parallel.hpp"
 #include "physics/force_pass.hpp"

@@ -16,10 +16,9 @@ add_executable(debrisflow_unit_tests
   unit/laws_test.cpp
   unit/operators_test.cpp
   unit/rheology_test.cpp
-  unit/tait_test.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli.cpp)
-target_include_directories(debrisflow_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/app ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(debrisflow_unit_tests PRIVATE debrisflow_core GTest::gtest_main debrisflow_warnings)
+  unit/tait_test.cpp)
+target_include_directories(debrisflow_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(debrisflow_unit_tests PRIVATE debrisflow_core debrisflow_app GTest::gtest_main debrisflow_warnings)
 target_compile_definitions(debrisflow_unit_tests PRIVATE ${DF_TEST_DEFS})
 gtest_discover_tests(debrisflow_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -53,6 +52,13 @@ endif()
 
 # Catalyst pipelines; the checks need Debian's Python (Pillow comes with ParaView).
 find_program(DEBRISFLOW_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+# The layout of solver/: no file over 350 lines, no include cycle between its folders.
+if(DEBRISFLOW_PYTHON)
+  add_test(NAME layout.solver COMMAND ${DEBRISFLOW_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_solver_layout.py
+                                      ${PROJECT_SOURCE_DIR}/solver)
+  set_tests_properties(layout.solver PROPERTIES LABELS unit)
+endif()
 if(DEBRISFLOW_WITH_CATALYST)
   add_subdirectory(insitu)
 endif()

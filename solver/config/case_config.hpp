@@ -5,16 +5,16 @@
 
 #include "core/types.hpp"
 #include "rheology/laws.hpp"
+#include "shapes/shape.hpp"
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace df {
-
-using Vec3 = std::array<Real, 3>;
 
 // Which yielding bed particles are softened by (3.9): those with debris in their support
 // (the paper's rule), or every yielding one (mobilised bed keeps its pore pressure).
@@ -49,65 +49,26 @@ struct MaterialConfig {
 };
 
 enum class ParticleKind { Boundary, Fluid, Sediment };
-enum class Shape { Box, Tank, Polygon, Channel, Wall, Flume };
-enum class GateOpening { BottomUp, CentreOut };
-
-// A wall that opens: its particles are removed as the opened fraction f(t) (piecewise
-// linear through `schedule`, non-decreasing, 0 closed to 1 open) passes their place along
-// the opening (from the wall's start for bottom_up, from the channel centre outwards for
-// centre_out, which is bottom_up in 2-D).
-struct GateConfig {
-  GateOpening opening = GateOpening::BottomUp;
-  std::vector<std::array<Real, 2>> schedule;  // [t, f]
-};
 enum class InitialPressure { Hydrostatic, Zero };
 
-// A rigid placement: local coordinates are rotated by angle_deg in the x-z plane
-// (positive tilts local +x downwards, i.e. a slope descending along +x) and shifted
-// by origin.
-struct Frame {
-  Vec3 origin{0, 0, 0};
-  Real angle_deg = 0;
-};
-
+// One entry of the geometry list: a shape (shapes/, read through the registry) and
+// what fills it.
 struct PrimitiveConfig {
   std::string where;  // "case.yaml:40: geometry[2]", for messages
   int line = 0;
   ParticleKind kind = ParticleKind::Fluid;
   int material = 0;
-  Shape shape = Shape::Box;
+  std::string shape_key;               // box, tank, ...
+  std::shared_ptr<const Shape> shape;  // its own config, generator and count
   Frame frame;
   Vec3 velocity{0, 0, 0};
   InitialPressure pressure = InitialPressure::Hydrostatic;
-  // box and tank interior
-  Vec3 min{0, 0, 0};
-  Vec3 max{0, 0, 0};
-  // tank and channel walls
-  int layers = 3;
-  bool open_top = true;
-  // polygon: vertices in the local x-z plane, extruded over [width_min, width_max] in y (3-D)
-  std::vector<std::array<Real, 2>> vertices;
-  Real width_min = 0, width_max = 0;
-  // channel: floor along local x in [0, length], side walls at |y| = width/2 (3-D)
-  Real length = 0;
-  Real width = 0;
-  Real wall_height = 0;
-  bool end_wall_upstream = false;
-  bool end_wall_downstream = false;
-  // wall: a segment in the local x-z plane, `layers` thick on its `left` (or right) side
-  // looking from `from` to `to`, across [width_min, width_max] in 3-D
-  std::array<Real, 2> from{0, 0}, to{0, 0};
-  bool left = true;
-  std::optional<GateConfig> gate;
-  // flume: a floor along local x from `upstream` to `bend` at the frame's slope, then an
-  // arc of `radius` turning it up to `end_slope` (degrees, true), then `runout` straight;
-  // side walls `wall_height` high at |y| = width/2 in 3-D
-  Real upstream = 0;
-  Real bend = 0;
-  Real radius = 0;
-  Real slope = 0;      // the straight part's slope (degrees, true): sets the arc's turn
-  Real end_slope = 0;
-  Real runout = 0;
+
+  // The shape as its own type (tests, tools); throws std::bad_cast if it is another.
+  template <class S>
+  const S& shape_as() const {
+    return dynamic_cast<const S&>(*shape);
+  }
 };
 
 enum class ViscosityModel { Artificial, Laminar };

@@ -1,6 +1,8 @@
 #include "config/case_reader.hpp"
 
-#include "config/yaml_map.hpp"
+#include "config/material_reader.hpp"
+#include "yaml/document.hpp"
+#include "yaml/yaml_map.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,113 +18,6 @@ namespace {
 const std::vector<std::pair<std::string, ParticleKind>> kKinds = {
     {"boundary", ParticleKind::Boundary}, {"fluid", ParticleKind::Fluid}, {"sediment", ParticleKind::Sediment}};
 
-// The yield laws a case can name (yield.criterion), each with its keys and its reader.
-// A new law is one entry here.
-struct YieldEntry {
-  const char* criterion;
-  std::vector<const char*> keys;
-  YieldLaw (*read)(YamlMap& y);
-};
-
-const std::vector<YieldEntry>& yield_laws() {
-  static const std::vector<YieldEntry> laws = {
-      {"none", {}, [](YamlMap&) -> YieldLaw { return NoYield{}; }},
-      {"constant", {"tau_y"},
-       [](YamlMap& y) -> YieldLaw { return ConstantYield{y.real("tau_y", std::nullopt, Range::non_negative())}; }},
-      {"mohr_coulomb", {"phi", "cohesion", "pore_pressure_ratio"},
-       [](YamlMap& y) -> YieldLaw {
-         const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
-         const Real c = y.real("cohesion", 0.0, Range::non_negative());
-         return MohrCoulomb::make(phi, c, y.real("pore_pressure_ratio", 0.0, Range::closed_open(0, 1)));
-       }},
-      {"drucker_prager", {"phi", "cohesion"},
-       [](YamlMap& y) -> YieldLaw {
-         const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
-         return DruckerPrager::make(phi, y.real("cohesion", 0.0, Range::non_negative()));
-       }},
-  };
-  return laws;
-}
-
-YieldLaw read_yield(YamlMap& mat) {
-  std::optional<YamlMap> section = mat.optional_map("yield");
-  if (!section) return NoYield{};
-  YamlMap& y = *section;
-  const auto& laws = yield_laws();
-  std::vector<std::pair<std::string, std::size_t>> names;
-  for (std::size_t k = 0; k < laws.size(); ++k) names.emplace_back(laws[k].criterion, k);
-  const YieldEntry& law = laws[y.choice<std::size_t>("criterion", names)];
-  const YieldLaw result = law.read(y);
-  // a key of another criterion: say which criteria use it
-  for (auto it = y.node().begin(); it != y.node().end(); ++it) {
-    const std::string key = it->first.Scalar();
-    std::string users;
-    for (const auto& other : laws)
-      for (const char* k : other.keys)
-        if (key == k) users += (users.empty() ? "" : " or ") + std::string(other.criterion);
-    if (!users.empty() && std::find(law.keys.begin(), law.keys.end(), key) == law.keys.end())
-      y.fail(key, "only used with criterion: " + users);
-  }
-  y.finish();
-  return result;
-}
-
-void read_sediment(YamlMap& mat, MaterialConfig& m) {
-  std::optional<YamlMap> section = mat.optional_map("sediment");
-  if (!section) return;
-  YamlMap& s = *section;
-  SedimentConfig sc;
-  sc.saturation = s.real("saturation", 0.0, Range::between(0, 1));
-  sc.saturated_density = s.real("saturated_density", m.density, Range::positive());
-  if (sc.saturated_density < m.density)
-    s.fail("saturated_density", "must not be below the material's density " + std::to_string(m.density));
-  sc.lambda_max = s.real("lambda_max", 0.9, Range::closed_open(0, 1));
-  sc.softening = s.choice<Softening>("softening", {{"with_debris", Softening::WithDebris}, {"yielding", Softening::Yielding}},
-                                     Softening::WithDebris);
-  if (auto found = s.optional_map("water")) {
-    YamlMap& w = *found;
-    sc.water_density = w.real("density", 1000.0, Range::positive());
-    sc.water_sound_speed = w.real("sound_speed", 0.0, Range::non_negative());
-    sc.water_gamma = w.real("gamma", 7.0, Range::at_least(1));
-    w.finish();
-  }
-  s.finish();
-  m.sediment = sc;
-}
-
-MaterialConfig read_material(const std::string& name, const YAML::Node& node, const YamlSource& src,
-                             const std::string& path, ViscosityModel visc) {
-  YamlMap mat(node, path, src);
-  MaterialConfig m;
-  m.name = name;
-  m.density = mat.real("density", std::nullopt, Range::positive());
-  m.sound_speed = mat.real("sound_speed", 0.0, Range::non_negative());
-  if (mat.has("sound_speed") && m.sound_speed == 0) mat.fail("sound_speed", "must be > 0 (or left out to choose it)");
-  m.gamma = mat.real("gamma", 7.0, Range::at_least(1));
-  const bool hbp = mat.choice<bool>("rheology", {{"newtonian", false}, {"hbp", true}}, false);
-  const bool needs_nu = hbp || visc == ViscosityModel::Laminar;
-  if (needs_nu)
-    m.nu = mat.real("viscosity", std::nullopt, Range::non_negative());
-  else
-    m.nu = mat.real("viscosity", 0.0, Range::non_negative());
-  if (hbp) {
-    HBP law;
-    law.m = mat.real("m", 100.0, Range::positive());
-    law.n = mat.real("n", 1.0, Range::positive());
-    law.mu_max = mat.real("mu_max", 0.0, Range::non_negative());
-    if (mat.has("mu_max") && law.mu_max == 0) mat.fail("mu_max", "must be > 0 (or left out for no cap)");
-    m.flow = law;
-    m.yield = read_yield(mat);
-  } else {
-    m.flow = Newtonian{};
-    for (const char* k : {"m", "n", "mu_max", "yield"})
-      if (mat.has(k)) mat.fail(k, "only used with rheology: hbp");
-  }
-  read_sediment(mat, m);
-  mat.finish();
-  return m;
-}
-
 Frame read_frame(YamlMap& prim, int dim) {
   Frame f;
   std::optional<YamlMap> section = prim.optional_map("frame");
@@ -134,13 +29,6 @@ Frame read_frame(YamlMap& prim, int dim) {
   return f;
 }
 
-void read_box(YamlMap& shape, PrimitiveConfig& p, int dim) {
-  p.min = shape.vector("min", dim);
-  p.max = shape.vector("max", dim);
-  for (int a = 0; a < dim; ++a)
-    if (!(p.max[a] > p.min[a])) shape.fail("max", "must be greater than min along every axis");
-}
-
 PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const CaseConfig& c,
                                const YamlSource& src) {
   const std::string path = "geometry[" + std::to_string(index) + "]";
@@ -150,117 +38,24 @@ PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const 
   p.where = src.file + ":" + std::to_string(p.line) + ": " + path;
   const int dim = c.dimension;
 
-  static const char* const kShapes[] = {"box", "tank", "polygon", "channel", "wall", "flume"};
-  std::vector<std::string> shapes;
-  for (const char* s : kShapes)
-    if (prim.has(s)) shapes.emplace_back(s);
-  if (shapes.empty()) src.fail(node, path, "needs one shape: box, tank, polygon, channel, wall or flume");
-  if (shapes.size() > 1) prim.fail(shapes[1], "conflicts with '" + shapes[0] + "': one shape per entry");
-  const std::string shape_key = shapes[0];
-  YamlMap shape = prim.map(shape_key);
-  for (const char* s : kShapes) prim.child(s, false);
-
-  const bool walls = shape_key == "tank" || shape_key == "channel" || shape_key == "wall" || shape_key == "flume";
-  p.kind = prim.choice<ParticleKind>("kind", kKinds, walls ? std::optional(ParticleKind::Boundary) : std::nullopt);
-  if (walls && p.kind != ParticleKind::Boundary) prim.fail("kind", "a " + shape_key + " is made of boundary particles");
-
-  // keys that only matter in 3-D are read, and ignored, in 2-D: one case serves both
-  const auto span = [&](const char* key, bool required) {
-    if (!shape.has(key) && !required) {
-      shape.child(key, false);
-      return;
-    }
-    const auto w = shape.pair(key);
-    if (!(w[1] > w[0])) shape.fail(key, "expected [y_min, y_max] with y_max > y_min");
-    p.width_min = w[0];
-    p.width_max = w[1];
-  };
-
-  if (shape_key == "box") {
-    p.shape = Shape::Box;
-    read_box(shape, p, dim);
-  } else if (shape_key == "tank") {
-    p.shape = Shape::Tank;
-    read_box(shape, p, dim);
-    p.layers = shape.integer("layers", 3, Range::between(1, 20));
-    p.open_top = shape.boolean("open_top", true);
-  } else if (shape_key == "polygon") {
-    p.shape = Shape::Polygon;
-    const YAML::Node v = shape.child("vertices");
-    const std::string vp = shape.key_path("vertices");
-    if (!v.IsSequence() || v.size() < 3) src.fail(v, vp, "expected a list of at least 3 [x, z] points");
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      const std::string kp = vp + "[" + std::to_string(k) + "]";
-      if (!v[k].IsSequence() || v[k].size() != 2) src.fail(v[k], kp, "expected a point [x, z]");
-      p.vertices.push_back({yaml_real(v[k][0], kp, src), yaml_real(v[k][1], kp, src)});
-    }
-    span("width", dim == 3);
-  } else if (shape_key == "channel") {
-    p.shape = Shape::Channel;
-    p.length = shape.real("length", std::nullopt, Range::positive());
-    p.layers = shape.integer("layers", 3, Range::between(1, 20));
-    const YAML::Node ends = shape.child("end_walls", false);
-    if (ends) {
-      const std::string ep = shape.key_path("end_walls");
-      if (!ends.IsSequence() || ends.size() != 2) src.fail(ends, ep, "expected [upstream, downstream] booleans");
-      try {
-        p.end_wall_upstream = ends[0].as<bool>();
-        p.end_wall_downstream = ends[1].as<bool>();
-      } catch (const YAML::Exception&) {
-        src.fail(ends, ep, "expected [upstream, downstream] booleans");
-      }
-    }
-    const bool any_end = p.end_wall_upstream || p.end_wall_downstream;
-    const Real width = shape.real("width", dim == 3 ? std::nullopt : std::optional<Real>(0.0), Range::positive());
-    const Real height = shape.real("wall_height", dim == 3 || any_end ? std::nullopt : std::optional<Real>(0.0),
-                                   Range::positive());
-    p.width = dim == 3 ? width : 0.0;
-    p.wall_height = dim == 3 || any_end ? height : 0.0;
-  } else if (shape_key == "wall") {
-    p.shape = Shape::Wall;
-    p.from = shape.pair("from");
-    p.to = shape.pair("to");
-    if (std::hypot(p.to[0] - p.from[0], p.to[1] - p.from[1]) <= 0) shape.fail("to", "must differ from 'from'");
-    p.layers = shape.integer("layers", 3, Range::between(1, 20));
-    p.left = shape.choice<bool>("side", {{"left", true}, {"right", false}});
-    span("width", dim == 3);
-    if (auto found = shape.optional_map("gate")) {
-      YamlMap& g = *found;
-      GateConfig gate;
-      gate.opening = g.choice<GateOpening>(
-          "opening", {{"bottom_up", GateOpening::BottomUp}, {"centre_out", GateOpening::CentreOut}},
-          GateOpening::BottomUp);
-      const YAML::Node sch = g.child("schedule");
-      const std::string sp = g.key_path("schedule");
-      if (!sch.IsSequence() || sch.size() == 0) src.fail(sch, sp, "expected a list of [t, opened fraction] pairs");
-      for (std::size_t k = 0; k < sch.size(); ++k) {
-        const std::string kp = sp + "[" + std::to_string(k) + "]";
-        if (!sch[k].IsSequence() || sch[k].size() != 2) src.fail(sch[k], kp, "expected [t, opened fraction]");
-        const Real t = yaml_real(sch[k][0], kp, src), f = yaml_real(sch[k][1], kp, src);
-        if (f < 0 || f > 1) src.fail(sch[k], kp, "the opened fraction must be in [0, 1]");
-        if (!gate.schedule.empty() && (t <= gate.schedule.back()[0] || f < gate.schedule.back()[1]))
-          src.fail(sch[k], kp, "times must increase and the opened fraction must not decrease");
-        gate.schedule.push_back({t, f});
-      }
-      g.finish();
-      p.gate = gate;
-    }
-  } else {
-    p.shape = Shape::Flume;
-    p.upstream = shape.real("upstream", 0.0);
-    p.bend = shape.real("bend", std::nullopt);
-    if (p.bend <= p.upstream) shape.fail("bend", "must lie downstream of 'upstream'");
-    p.radius = shape.real("radius", std::nullopt, Range::positive());
-    p.slope = shape.real("slope", std::nullopt, Range::open(0, 90));
-    p.end_slope = shape.real("end_slope", std::nullopt, Range::open(-90, 90));
-    if (p.end_slope > p.slope) shape.fail("end_slope", "the runout must be less steep than the slope");
-    p.runout = shape.real("runout", std::nullopt, Range::non_negative());
-    p.layers = shape.integer("layers", 3, Range::between(1, 20));
-    const Real width = shape.real("width", dim == 3 ? std::nullopt : std::optional<Real>(0.0), Range::positive());
-    const Real height = shape.real("wall_height", dim == 3 ? std::nullopt : std::optional<Real>(0.0), Range::positive());
-    p.width = dim == 3 ? width : 0.0;
-    p.wall_height = dim == 3 ? height : 0.0;
+  const std::vector<ShapeEntry>& shapes = shape_registry();
+  const ShapeEntry* entry = nullptr;
+  std::string names;
+  for (const ShapeEntry& e : shapes) {
+    names += (names.empty() ? "" : ", ") + std::string(e.key);
+    if (!prim.has(e.key)) continue;
+    if (entry) prim.fail(e.key, "conflicts with '" + std::string(entry->key) + "': one shape per entry");
+    entry = &e;
   }
+  if (!entry) src.fail(node, path, "needs one shape: " + names);
+  p.shape_key = entry->key;
+  YamlMap shape = prim.map(entry->key);
+  for (const ShapeEntry& e : shapes) prim.child(e.key, false);
+
+  const bool walls = entry->role == ShapeRole::Wall;
+  p.kind = prim.choice<ParticleKind>("kind", kKinds, walls ? std::optional(ParticleKind::Boundary) : std::nullopt);
+  if (walls && p.kind != ParticleKind::Boundary) prim.fail("kind", "a " + p.shape_key + " is made of boundary particles");
+  p.shape = entry->read(shape, {dim});
   shape.finish();
 
   if (p.kind == ParticleKind::Boundary) {
@@ -478,84 +273,10 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
   return c;
 }
 
-// Applies "a.b.c=value" to the tree.
-void apply_override(YAML::Node& root, const std::string& assignment, YamlSource& src) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw CaseError(src.file + ": --set " + assignment + ": expected key=value");
-  const std::string path = assignment.substr(0, eq);
-  const std::string value = assignment.substr(eq + 1);
-  std::vector<std::string> parts;
-  std::stringstream ss(path);
-  for (std::string part; std::getline(ss, part, '.');) {
-    if (part.empty()) throw CaseError(src.file + ": --set " + assignment + ": empty key in the path");
-    parts.push_back(part);
-  }
-  YAML::Node value_node;
-  try {
-    value_node = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    throw CaseError(src.file + ": --set " + assignment + ": the value is not valid YAML (" + e.msg + ")");
-  }
-  YAML::Node cur = root;
-  std::string walked;
-  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
-    YAML::Node next;
-    if (cur.IsSequence()) {
-      std::size_t idx = 0;
-      try {
-        idx = std::stoul(parts[k]);
-      } catch (const std::exception&) {
-        throw CaseError(src.file + ": --set " + assignment + ": " + walked + " is a list: use an index");
-      }
-      if (idx >= cur.size()) throw CaseError(src.file + ": --set " + assignment + ": " + walked + " is out of range");
-      next.reset(cur[idx]);
-    } else {
-      next.reset(cur[parts[k]]);
-    }
-    walked += (walked.empty() ? "" : ".") + parts[k];
-    cur.reset(next);
-  }
-  if (cur.IsSequence()) {
-    std::size_t idx = 0;
-    try {
-      idx = std::stoul(parts.back());
-    } catch (const std::exception&) {
-      throw CaseError(src.file + ": --set " + assignment + ": the parent is a list: use an index");
-    }
-    if (idx >= cur.size()) throw CaseError(src.file + ": --set " + assignment + ": index out of range");
-    cur[idx] = value_node;
-  } else {
-    cur[parts.back()] = value_node;
-  }
-  // geometry[2] is written geometry.2 on the command line
-  std::string display;
-  for (const auto& part : parts) {
-    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
-    display += index ? "[" + part + "]" : (display.empty() ? "" : ".") + part;
-  }
-  src.overridden.insert(display);
-}
-
 CaseConfig load(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
   YamlSource src;
   src.file = source;
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw CaseError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw CaseError(source + ": malformed YAML: " + e.msg);
-  }
-  if (!doc || doc.IsNull()) throw CaseError(source + ": the file is empty");
-  check_duplicate_keys(doc, src);
-  for (std::size_t a = 0; a < overrides.size(); ++a)
-    for (std::size_t b = 0; b < a; ++b)
-      if (overrides[a].substr(0, overrides[a].find('=')) == overrides[b].substr(0, overrides[b].find('=')))
-        throw CaseError(source + ": --set " + overrides[a] + ": the key is set twice on the command line (also --set " +
-                        overrides[b] + ")");
-  for (const auto& o : overrides) apply_override(doc, o, src);
+  const YAML::Node doc = load_yaml_document(text, src, overrides);
   return parse(doc, src);
 }
 

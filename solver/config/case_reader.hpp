@@ -1,7 +1,7 @@
 #pragma once
 
 #include "config/case_config.hpp"
-#include "config/case_error.hpp"
+#include "yaml/case_error.hpp"
 
 #include <string>
 #include <vector>

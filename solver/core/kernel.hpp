@@ -1,4 +1,4 @@
-// Wendland C2 smoothing kernel (MODEL.md, "Discretisation").
+// Wendland C2 smoothing kernel (docs/model.md, "Discretisation").
 //   W(q) = a_d (1 - q/2)^4 (2q + 1),  0 <= q = r/h <= 2,
 //   a_d  = 7/(4 pi h^2) in 2-D, 21/(16 pi h^3) in 3-D.
 #pragma once
@@ -48,7 +48,7 @@ class WendlandC2 {
   Real grad_factor_ = 0;
 };
 
-// h = coefh * sqrt(dim) * dp (the DualSPHysics convention, MODEL.md).
+// h = coefh * sqrt(dim) * dp (the DualSPHysics convention, docs/model.md).
 inline Real smoothing_length(int dim, Real coefh, Real dp) {
   return coefh * std::sqrt(static_cast<Real>(dim)) * dp;
 }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -12,6 +13,9 @@ namespace df {
 // Every field of the core is stored in this precision (see docs/performance.md).
 using Real = double;
 
+// A point or vector of a case file: `dimension` meaningful components (2-D: [x, z]).
+using Vec3 = std::array<Real, 3>;
+
 template <int D>
 using Vec = Eigen::Matrix<Real, D, 1>;
 
@@ -19,7 +23,7 @@ template <int D>
 using Mat = Eigen::Matrix<Real, D, D>;
 
 // What a particle is doing. Boundary particles never move; static sediment acts as
-// boundary until it yields (MODEL.md, "Particle kinds").
+// boundary until it yields (docs/model.md, "Particle kinds").
 enum class Phase : std::uint8_t {
   Boundary = 0,
   Fluid = 1,           // debris, water: always mobile

@@ -1,6 +1,6 @@
 #include "setup/initial_state.hpp"
 
-#include "config/case_error.hpp"
+#include "yaml/case_error.hpp"
 #include "core/cell_grid.hpp"
 #include "core/kernel.hpp"
 #include "setup/geometry.hpp"

@@ -1,5 +1,6 @@
 // Case files: a valid case reads into the struct with its defaults; each class of bad
 // input is refused with a one-line message naming the file, the line and the key.
+#include "shapes/box.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -49,9 +50,9 @@ TEST(CaseReader, ValidCaseAndDefaults) {
   EXPECT_DOUBLE_EQ(c.materials[0].gamma, 7.0);
   EXPECT_TRUE(std::holds_alternative<Newtonian>(c.materials[0].flow));
   ASSERT_EQ(c.geometry.size(), 2u);
-  EXPECT_EQ(c.geometry[0].shape, Shape::Tank);
+  EXPECT_EQ(c.geometry[0].shape_key, "tank");
   EXPECT_EQ(c.geometry[0].kind, ParticleKind::Boundary);
-  EXPECT_EQ(c.geometry[0].layers, 3);
+  EXPECT_EQ(c.geometry[0].shape_as<TankShape>().layers, 3);
   EXPECT_EQ(c.geometry[1].kind, ParticleKind::Fluid);
   EXPECT_DOUBLE_EQ(c.gravity[1], -9.81);
   EXPECT_DOUBLE_EQ(c.numerics.cfl, 0.2);
@@ -66,11 +67,11 @@ TEST(CaseReader, ValidCaseAndDefaults) {
 // matter in 3-D (widths) are read and ignored.
 TEST(CaseReader, ThreeDimensionalVectorsInTwoDimensions) {
   const CaseConfig c = read_case_text(with("max: [0.1, 0.1]", "max: [0.1, 7.0, 0.1]"), "tiny.yaml");
-  EXPECT_DOUBLE_EQ(c.geometry[1].max[0], 0.1);
-  EXPECT_DOUBLE_EQ(c.geometry[1].max[1], 0.1);
+  EXPECT_DOUBLE_EQ(c.geometry[1].shape_as<BoxShape>().max[0], 0.1);
+  EXPECT_DOUBLE_EQ(c.geometry[1].shape_as<BoxShape>().max[1], 0.1);
   expect_error(with("max: [0.1, 0.1]", "max: [0.1, y, 0.1]"), R"(box\.max: expected a number, got 'y')");
   const CaseConfig w = read_case_text(with("  - box: {min: [0, 0], max: [0.1, 0.1]}", "  - polygon: {vertices: [[0, 0], [0.1, 0], [0, 0.1]], width: [-1, 1]}"), "tiny.yaml");
-  EXPECT_EQ(w.geometry[1].shape, Shape::Polygon);
+  EXPECT_EQ(w.geometry[1].shape_key, "polygon");
 }
 
 TEST(CaseReader, OverridesFromTheCommandLine) {

@@ -2,6 +2,9 @@
 // errors for regions the spacing cannot fill or that overlap.
 #include "setup/geometry.hpp"
 #include "setup/initial_state.hpp"
+#include "shapes/box.hpp"
+#include "shapes/channel.hpp"
+#include "shapes/polygon.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -11,13 +14,19 @@
 namespace df {
 namespace {
 
-PrimitiveConfig box2(Vec3 lo, Vec3 hi) {
+template <class S>
+PrimitiveConfig entry(const S& shape) {
   PrimitiveConfig p;
   p.where = "geometry[0]";
-  p.shape = Shape::Box;
-  p.min = lo;
-  p.max = hi;
+  p.shape = std::make_shared<S>(shape);
   return p;
+}
+
+PrimitiveConfig box2(Vec3 lo, Vec3 hi) {
+  BoxShape b;
+  b.min = lo;
+  b.max = hi;
+  return entry(b);
 }
 
 TEST(Geometry, BoxFillsWholeCellsAndKeepsItsVolume) {
@@ -32,29 +41,28 @@ TEST(Geometry, BoxFillsWholeCellsAndKeepsItsVolume) {
 }
 
 TEST(Geometry, TankWallsHaveTheirLayers) {
-  PrimitiveConfig t = box2({0, 0, 0}, {0.1, 0.05, 0});
-  t.shape = Shape::Tank;
+  TankShape t;
+  t.max = {0.1, 0.05, 0};
   t.layers = 3;
   // 2-D: (10 + 6) x (5 + 3) lattice minus the 10 x 5 interior
-  EXPECT_EQ(generate(t, 2, 0.01).size(), 16u * 8u - 50u);
+  EXPECT_EQ(generate(entry(t), 2, 0.01).size(), 16u * 8u - 50u);
   t.open_top = false;
-  EXPECT_EQ(generate(t, 2, 0.01).size(), 16u * 11u - 50u);
+  EXPECT_EQ(generate(entry(t), 2, 0.01).size(), 16u * 11u - 50u);
   // 3-D open top: (10+6) x (5+6) x (4+3) - 10 x 5 x 4
-  PrimitiveConfig t3 = t;
+  TankShape t3 = t;
   t3.open_top = true;
   t3.max = {0.1, 0.05, 0.04};
-  EXPECT_EQ(generate(t3, 3, 0.01).size(), 16u * 11u * 7u - 200u);
+  EXPECT_EQ(generate(entry(t3), 3, 0.01).size(), 16u * 11u * 7u - 200u);
 }
 
 TEST(Geometry, PolygonAndFrame) {
-  PrimitiveConfig p;
-  p.where = "geometry[0]";
-  p.shape = Shape::Polygon;
-  p.vertices = {{0, 0}, {1, 0}, {0, 1}};  // right triangle, area 1/2
-  const auto seeds = generate(p, 2, 0.01);
+  PolygonShape poly;
+  poly.vertices = {{0, 0}, {1, 0}, {0, 1}};  // right triangle, area 1/2
+  const auto seeds = generate(entry(poly), 2, 0.01);
   EXPECT_NEAR(static_cast<double>(seeds.size()) * 1e-4, 0.5, 0.01);
   // rotated by 30 degrees: local +x points down the slope
-  p.vertices = {{0, 0}, {0.1, 0}, {0.1, 0.01}, {0, 0.01}};
+  poly.vertices = {{0, 0}, {0.1, 0}, {0.1, 0.01}, {0, 0.01}};
+  PrimitiveConfig p = entry(poly);
   p.frame.angle_deg = 30;
   const auto tilted = generate(p, 2, 0.01);
   ASSERT_EQ(tilted.size(), 10u);
@@ -67,16 +75,14 @@ TEST(Geometry, PolygonAndFrame) {
 }
 
 TEST(Geometry, ChannelFloorAndWalls) {
-  PrimitiveConfig c;
-  c.where = "geometry[0]";
-  c.shape = Shape::Channel;
+  ChannelShape c;
   c.length = 1.0;
   c.layers = 2;
-  EXPECT_EQ(generate(c, 2, 0.1).size(), 20u);  // floor only in 2-D
+  EXPECT_EQ(generate(entry(c), 2, 0.1).size(), 20u);  // floor only in 2-D
   c.width = 0.4;
   c.wall_height = 0.3;
   // 3-D: floor 10 x (4 + 4) x 2, side walls 10 x 4 x 3
-  EXPECT_EQ(generate(c, 3, 0.1).size(), 160u + 120u);
+  EXPECT_EQ(generate(entry(c), 3, 0.1).size(), 160u + 120u);
 }
 
 TEST(Geometry, DpLargerThanRegionIsAnError) {

@@ -3,8 +3,8 @@
 // reported as unknown.
 #pragma once
 
-#include "config/case_error.hpp"
-#include "config/case_config.hpp"
+#include "yaml/case_error.hpp"
+#include "core/types.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "config/yaml_map.hpp"
+#include "yaml/yaml_map.hpp"
 
 #include <cmath>
 #include <sstream>

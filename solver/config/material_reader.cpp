@@ -1,0 +1,118 @@
+#include "config/material_reader.hpp"
+
+#include <algorithm>
+
+namespace df {
+
+namespace {
+
+// The yield laws a case can name (yield.criterion), each with its keys and its reader.
+// A new law is one entry here.
+struct YieldEntry {
+  const char* criterion;
+  std::vector<const char*> keys;
+  YieldLaw (*read)(YamlMap& y);
+};
+
+const std::vector<YieldEntry>& yield_laws() {
+  static const std::vector<YieldEntry> laws = {
+      {"none", {}, [](YamlMap&) -> YieldLaw { return NoYield{}; }},
+      {"constant", {"tau_y"},
+       [](YamlMap& y) -> YieldLaw { return ConstantYield{y.real("tau_y", std::nullopt, Range::non_negative())}; }},
+      {"mohr_coulomb", {"phi", "cohesion", "pore_pressure_ratio"},
+       [](YamlMap& y) -> YieldLaw {
+         const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
+         const Real c = y.real("cohesion", 0.0, Range::non_negative());
+         return MohrCoulomb::make(phi, c, y.real("pore_pressure_ratio", 0.0, Range::closed_open(0, 1)));
+       }},
+      {"drucker_prager", {"phi", "cohesion"},
+       [](YamlMap& y) -> YieldLaw {
+         const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
+         return DruckerPrager::make(phi, y.real("cohesion", 0.0, Range::non_negative()));
+       }},
+  };
+  return laws;
+}
+
+YieldLaw read_yield(YamlMap& mat) {
+  std::optional<YamlMap> section = mat.optional_map("yield");
+  if (!section) return NoYield{};
+  YamlMap& y = *section;
+  const auto& laws = yield_laws();
+  std::vector<std::pair<std::string, std::size_t>> names;
+  for (std::size_t k = 0; k < laws.size(); ++k) names.emplace_back(laws[k].criterion, k);
+  const YieldEntry& law = laws[y.choice<std::size_t>("criterion", names)];
+  const YieldLaw result = law.read(y);
+  // a key of another criterion: say which criteria use it
+  for (auto it = y.node().begin(); it != y.node().end(); ++it) {
+    const std::string key = it->first.Scalar();
+    std::string users;
+    for (const auto& other : laws)
+      for (const char* k : other.keys)
+        if (key == k) users += (users.empty() ? "" : " or ") + std::string(other.criterion);
+    if (!users.empty() && std::find(law.keys.begin(), law.keys.end(), key) == law.keys.end())
+      y.fail(key, "only used with criterion: " + users);
+  }
+  y.finish();
+  return result;
+}
+
+void read_sediment(YamlMap& mat, MaterialConfig& m) {
+  std::optional<YamlMap> section = mat.optional_map("sediment");
+  if (!section) return;
+  YamlMap& s = *section;
+  SedimentConfig sc;
+  sc.saturation = s.real("saturation", 0.0, Range::between(0, 1));
+  sc.saturated_density = s.real("saturated_density", m.density, Range::positive());
+  if (sc.saturated_density < m.density)
+    s.fail("saturated_density", "must not be below the material's density " + std::to_string(m.density));
+  sc.lambda_max = s.real("lambda_max", 0.9, Range::closed_open(0, 1));
+  sc.softening = s.choice<Softening>("softening", {{"with_debris", Softening::WithDebris}, {"yielding", Softening::Yielding}},
+                                     Softening::WithDebris);
+  if (auto found = s.optional_map("water")) {
+    YamlMap& w = *found;
+    sc.water_density = w.real("density", 1000.0, Range::positive());
+    sc.water_sound_speed = w.real("sound_speed", 0.0, Range::non_negative());
+    sc.water_gamma = w.real("gamma", 7.0, Range::at_least(1));
+    w.finish();
+  }
+  s.finish();
+  m.sediment = sc;
+}
+
+}  // namespace
+
+MaterialConfig read_material(const std::string& name, const YAML::Node& node, const YamlSource& src,
+                             const std::string& path, ViscosityModel visc) {
+  YamlMap mat(node, path, src);
+  MaterialConfig m;
+  m.name = name;
+  m.density = mat.real("density", std::nullopt, Range::positive());
+  m.sound_speed = mat.real("sound_speed", 0.0, Range::non_negative());
+  if (mat.has("sound_speed") && m.sound_speed == 0) mat.fail("sound_speed", "must be > 0 (or left out to choose it)");
+  m.gamma = mat.real("gamma", 7.0, Range::at_least(1));
+  const bool hbp = mat.choice<bool>("rheology", {{"newtonian", false}, {"hbp", true}}, false);
+  const bool needs_nu = hbp || visc == ViscosityModel::Laminar;
+  if (needs_nu)
+    m.nu = mat.real("viscosity", std::nullopt, Range::non_negative());
+  else
+    m.nu = mat.real("viscosity", 0.0, Range::non_negative());
+  if (hbp) {
+    HBP law;
+    law.m = mat.real("m", 100.0, Range::positive());
+    law.n = mat.real("n", 1.0, Range::positive());
+    law.mu_max = mat.real("mu_max", 0.0, Range::non_negative());
+    if (mat.has("mu_max") && law.mu_max == 0) mat.fail("mu_max", "must be > 0 (or left out for no cap)");
+    m.flow = law;
+    m.yield = read_yield(mat);
+  } else {
+    m.flow = Newtonian{};
+    for (const char* k : {"m", "n", "mu_max", "yield"})
+      if (mat.has(k)) mat.fail(k, "only used with rheology: hbp");
+  }
+  read_sediment(mat, m);
+  mat.finish();
+  return m;
+}
+
+}  // namespace df

@@ -1,0 +1,98 @@
+#include "shapes/box.hpp"
+
+#include "shapes/lattice.hpp"
+
+namespace df {
+
+namespace {
+
+void read_min_max(YamlMap& shape, int dim, Vec3& min, Vec3& max) {
+  min = shape.vector("min", dim);
+  max = shape.vector("max", dim);
+  for (int a = 0; a < dim; ++a)
+    if (!(max[a] > min[a])) shape.fail("max", "must be greater than min along every axis");
+}
+
+}  // namespace
+
+std::vector<Seed> BoxShape::generate(const ShapeContext& c) const {
+  const int dim = c.dimension;
+  std::array<lattice::Axis, 3> ax{};
+  Real volume = 1;
+  for (int a = 0; a < dim; ++a) {
+    ax[a] = lattice::axis(min[a], max[a], c.dp, c.where, a, dim);
+    volume *= ax[a].s;
+  }
+  const int up = dim - 1;
+  std::vector<Seed> out;
+  const int ny = dim == 3 ? ax[1].n : 1;
+  for (int k = 0; k < ax[up].n; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < ax[0].n; ++i) {
+        Vec3 l{min[0] + (i + 0.5) * ax[0].s, 0, 0};
+        if (dim == 3) l[1] = min[1] + (j + 0.5) * ax[1].s;
+        l[up] = min[up] + (k + 0.5) * ax[up].s;
+        out.push_back({c.place(l), volume, max[up] - l[up]});
+      }
+  return out;
+}
+
+double BoxShape::count(const ShapeContext& c) const {
+  double n = 1;
+  for (int a = 0; a < c.dimension; ++a) n *= lattice::points(min[a], max[a], c.dp, c.where, a, c.dimension);
+  return n;
+}
+
+std::shared_ptr<const Shape> BoxShape::read(YamlMap& shape, const ShapeReadContext& c) {
+  auto b = std::make_shared<BoxShape>();
+  read_min_max(shape, c.dimension, b->min, b->max);
+  return b;
+}
+
+std::vector<Seed> TankShape::generate(const ShapeContext& c) const {
+  const int dim = c.dimension;
+  std::array<lattice::Axis, 3> ax{};
+  Real volume = 1;
+  for (int a = 0; a < dim; ++a) {
+    ax[a] = lattice::axis(min[a], max[a], c.dp, c.where, a, dim);
+    volume *= ax[a].s;
+  }
+  const int up = dim - 1;
+  const int L = layers;
+  std::vector<Seed> out;
+  const int y0 = dim == 3 ? -L : 0, y1 = dim == 3 ? ax[1].n + L : 1;
+  const int ktop = open_top ? ax[up].n : ax[up].n + L;
+  for (int k = -L; k < ktop; ++k)
+    for (int j = y0; j < y1; ++j)
+      for (int i = -L; i < ax[0].n + L; ++i) {
+        const bool inside = i >= 0 && i < ax[0].n && k >= 0 && k < ax[up].n && (dim == 2 || (j >= 0 && j < ax[1].n));
+        if (inside) continue;
+        Vec3 l{min[0] + (i + 0.5) * ax[0].s, 0, 0};
+        if (dim == 3) l[1] = min[1] + (j + 0.5) * ax[1].s;
+        l[up] = min[up] + (k + 0.5) * ax[up].s;
+        out.push_back({c.place(l), volume, 0});
+      }
+  return out;
+}
+
+double TankShape::count(const ShapeContext& c) const {
+  const double L = layers;
+  const int up = c.dimension - 1;
+  double outer = 1, inner = 1;
+  for (int a = 0; a < c.dimension; ++a) {
+    const double n = lattice::points(min[a], max[a], c.dp, c.where, a, c.dimension);
+    inner *= n;
+    outer *= n + (a == up && open_top ? L : 2 * L);
+  }
+  return outer - inner;
+}
+
+std::shared_ptr<const Shape> TankShape::read(YamlMap& shape, const ShapeReadContext& c) {
+  auto t = std::make_shared<TankShape>();
+  read_min_max(shape, c.dimension, t->min, t->max);
+  t->layers = lattice::read_layers(shape);
+  t->open_top = shape.boolean("open_top", true);
+  return t;
+}
+
+}  // namespace df

@@ -1,0 +1,62 @@
+// Geometry shapes: each its own small config struct with its reader, its generator and
+// its particle count, registered in one table (shapes/registry.cpp) by its case key.
+// Shapes work in 3 components for both dimensions (a 2-D case uses [x, z] in
+// components 0, 1). A new shape is its header and .cpp here plus one registry line; a
+// shape that needs data from a file (a terrain from a DEM) would receive it through a
+// loader in ShapeReadContext, so that the core stays free of file formats.
+#pragma once
+
+#include "core/types.hpp"
+#include "shapes/frame.hpp"
+#include "yaml/yaml_map.hpp"
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace df {
+
+struct Seed {
+  Vec3 x;          // position in the case's coordinates
+  Real volume;     // the lattice cell this particle stands for (its mass is rho_0 volume)
+  Real depth;      // distance below the region's top, along the frame's up axis
+  Real release = std::numeric_limits<Real>::infinity();  // a gate particle leaves at this time
+};
+
+struct ShapeContext {
+  Placer place;       // the entry's frame
+  int dimension = 2;
+  Real dp = 0;
+  std::string where;  // "case.yaml:40: geometry[2]", for messages
+};
+
+class Shape {
+ public:
+  virtual ~Shape() = default;
+  // The particles. Throws CaseError naming the entry when the region holds no lattice
+  // point (dp larger than the region).
+  virtual std::vector<Seed> generate(const ShapeContext& c) const = 0;
+  // How many particles generate() would make, without making them (a double: a mistaken
+  // dp can ask for more than any integer holds). Throws as generate() does.
+  virtual double count(const ShapeContext& c) const = 0;
+};
+
+struct ShapeReadContext {
+  int dimension = 2;
+};
+
+// Whether a shape is a wall (boundary particles only: its entry's kind defaults to, and
+// must be, boundary) or a region that any kind of particle may fill.
+enum class ShapeRole { Wall, Region };
+
+struct ShapeEntry {
+  const char* key;  // the geometry entry's key: box, tank, ...
+  ShapeRole role;
+  std::shared_ptr<const Shape> (*read)(YamlMap& shape, const ShapeReadContext& c);
+};
+
+// Every shape a case can name, in the order messages list them.
+const std::vector<ShapeEntry>& shape_registry();
+
+}  // namespace df
