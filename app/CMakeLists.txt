@@ -1,5 +1,5 @@
 # The command's code as a library (the unit tests link it), and the command itself.
-add_library(debrisflow_app STATIC cli.cpp insitu_setup.cpp machine_memory.cpp progress.cpp restart.cpp run_command.cpp
+add_library(debrisflow_app STATIC app_settings.cpp cli.cpp insitu_setup.cpp machine_memory.cpp progress.cpp restart.cpp run_command.cpp
   run_directory.cpp run_log.cpp run_stats.cpp signals.cpp virtual_display.cpp)
 target_include_directories(debrisflow_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(debrisflow_app PUBLIC debrisflow_core debrisflow_vtk debrisflow_csv debrisflow_checkpoint

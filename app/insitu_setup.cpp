@@ -10,9 +10,9 @@
 
 namespace df::app {
 
-InsituPlan plan_insitu(const CaseConfig& cfg, const RunOptions& opt) {
+InsituPlan plan_insitu(const CaseConfig& cfg, const InsituConfig& insitu, const RunOptions& opt) {
   InsituPlan plan;
-  std::vector<std::string> names = cfg.insitu.pipelines;
+  std::vector<std::string> names = insitu.pipelines;
   names.insert(names.end(), opt.catalyst_scripts.begin(), opt.catalyst_scripts.end());
   if (names.empty()) return plan;
 #ifdef DEBRISFLOW_WITH_CATALYST
@@ -26,8 +26,8 @@ InsituPlan plan_insitu(const CaseConfig& cfg, const RunOptions& opt) {
       throw std::runtime_error(e.what());
     }
   }
-  plan.trigger = cfg.insitu.every_steps > 0 ? Trigger::every_steps(cfg.insitu.every_steps)
-                                            : Trigger::every_time(cfg.insitu.every > 0 ? cfg.insitu.every
+  plan.trigger = insitu.every_steps > 0 ? Trigger::every_steps(insitu.every_steps)
+                                            : Trigger::every_time(insitu.every > 0 ? insitu.every
                                                                                        : cfg.time.output_interval);
   return plan;
 #else
@@ -73,13 +73,13 @@ catalyst::MakeSink load_catalyst_module() {
 }  // namespace
 #endif
 
-InsituRun start_insitu(const InsituPlan& plan, const CaseConfig& cfg, const std::filesystem::path& run_dir,
+InsituRun start_insitu(const InsituPlan& plan, const InsituConfig& insitu, const std::filesystem::path& run_dir,
                        VirtualDisplay& display, std::function<void(const std::string&)> warn,
                        std::function<void(const std::string&)> detail) {
   InsituRun run;
   if (plan.empty()) return run;
 #ifdef DEBRISFLOW_WITH_CATALYST
-  if (plan.renders && !display_available() && cfg.insitu.start_xvfb) display.start();
+  if (plan.renders && !display_available() && insitu.start_xvfb) display.start();
   catalyst::SinkArgs args;
   for (const auto& s : plan.scripts) {
     catalyst::Pipeline p;
@@ -87,8 +87,8 @@ InsituRun start_insitu(const InsituPlan& plan, const CaseConfig& cfg, const std:
     p.name = std::filesystem::path(s).stem().string();
     args.pipelines.push_back(p);
   }
-  args.cfg = cfg.insitu;
-  args.output_dir = run_dir / cfg.insitu.output;
+  args.cfg = insitu;
+  args.output_dir = run_dir / insitu.output;
   args.helper_dir = DEBRISFLOW_PIPELINES_DIR;
   args.warn = std::move(warn);
   args.detail = std::move(detail);
@@ -99,7 +99,7 @@ InsituRun start_insitu(const InsituPlan& plan, const CaseConfig& cfg, const std:
   run.sink = std::move(sink);
 #else
   (void)display;
-  (void)cfg;
+  (void)insitu;
   (void)run_dir;
   (void)warn;
   (void)detail;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cli.hpp"
+#include "catalyst/insitu_config.hpp"
 #include "config/case_config.hpp"
 #include "run/driver.hpp"
 #include "virtual_display.hpp"
@@ -24,7 +25,7 @@ struct InsituPlan {
 
 // Resolves the case's insitu.pipelines and the command line's --catalyst scripts.
 // Throws std::runtime_error naming a missing script, or if Catalyst is not built in.
-InsituPlan plan_insitu(const CaseConfig& cfg, const RunOptions& opt);
+InsituPlan plan_insitu(const CaseConfig& cfg, const InsituConfig& insitu, const RunOptions& opt);
 
 struct InsituRun {
   std::unique_ptr<OutputSink> sink;  // null when no pipeline runs
@@ -34,7 +35,7 @@ struct InsituRun {
 
 // Starts `display` if a pipeline renders and there is no DISPLAY, and builds the Catalyst
 // sink writing to run_dir/<insitu.output>. The display must outlive the sink.
-InsituRun start_insitu(const InsituPlan& plan, const CaseConfig& cfg, const std::filesystem::path& run_dir,
+InsituRun start_insitu(const InsituPlan& plan, const InsituConfig& insitu, const std::filesystem::path& run_dir,
                        VirtualDisplay& display, std::function<void(const std::string&)> warn,
                        std::function<void(const std::string&)> detail);
 

@@ -1,5 +1,6 @@
 #include "run_command.hpp"
 
+#include "app_settings.hpp"
 #include "checkpoint/checkpoint_sink.hpp"
 #include "yaml/case_error.hpp"
 #include "config/case_reader.hpp"
@@ -45,6 +46,7 @@ std::string read_file(const std::string& path) {
 // What the run starts from: a fresh case, or a checkpoint of an earlier run.
 struct Start {
   CaseConfig cfg;
+  AppSettings settings;  // in situ, checkpoints, output
   checkpoint::CaseSource source;
   std::unique_ptr<Solver> solver;
   std::filesystem::path dir;
@@ -57,7 +59,7 @@ struct Start {
 // The particles and memory the case asks for, refused before anything is built when
 // they do not fit (a mistaken dp).
 void estimate_and_check(const RunOptions& opt, Start& s) {
-  s.estimate = estimate_run(s.cfg);
+  s.estimate = estimate_run(s.cfg, s.settings.output.vtk, !s.settings.insitu.pipelines.empty());
   s.start_rss = resident_memory();
   check_memory(s.cfg, s.estimate, opt.max_memory);
   s.notes.push_back(describe(s.estimate));
@@ -66,7 +68,9 @@ void estimate_and_check(const RunOptions& opt, Start& s) {
 // Fresh run: the case is read and built; errors exit with 2 before any output.
 int start_fresh(const RunOptions& opt, Start& s) {
   try {
-    s.cfg = read_case_file(opt.case_file, opt.overrides);
+    RunCase rc = read_run_case_file(opt.case_file, opt.overrides);
+    s.cfg = std::move(rc.cfg);
+    s.settings = std::move(rc.settings);
     estimate_and_check(opt, s);
     s.solver = make_solver(s.cfg);  // builds the particles: geometry errors surface here
   } catch (const CaseError& e) {
@@ -85,7 +89,9 @@ int start_resumed(const RunOptions& opt, Start& s) {
   try {
     const Resume r = find_checkpoint(s.dir, [&](const std::string& why) { s.notes.push_back("refused " + why); });
     s.source = r.checkpoint.source;
-    s.cfg = read_case_text(s.source.text, (s.dir / "case.yaml").string(), s.source.overrides);
+    RunCase rc = read_run_case_text(s.source.text, (s.dir / "case.yaml").string(), s.source.overrides);
+    s.cfg = std::move(rc.cfg);
+    s.settings = std::move(rc.settings);
     estimate_and_check(opt, s);
     s.solver = make_solver(s.cfg);
     s.solver->restore_state(r.checkpoint.state);
@@ -107,11 +113,12 @@ int run_case(const RunOptions& opt) {
   Start st;
   if (const int rc = opt.restart ? start_resumed(opt, st) : start_fresh(opt, st); rc != 0) return rc;
   const CaseConfig& cfg = st.cfg;
+  const AppSettings& settings = st.settings;
   Solver& solver = *st.solver;
 
   InsituPlan insitu_plan;
   try {
-    insitu_plan = plan_insitu(cfg, opt);  // a missing pipeline script stops here, before any output
+    insitu_plan = plan_insitu(cfg, settings.insitu, opt);  // a missing pipeline script stops here, before any output
     if (!opt.restart) {
       prepare_run_directory(st.dir, opt.force);
       write_run_case(st.dir, st.source);
@@ -137,30 +144,30 @@ int run_case(const RunOptions& opt) {
     Driver driver(solver);
     const Trigger every = Trigger::every_time(cfg.time.output_interval);
     std::filesystem::path pvd;
-    if (cfg.output.vtk) {
+    if (settings.output.vtk) {
       auto w = std::make_unique<vtk::VtpSeriesWriter>(dir, st.resume_time);
       pvd = w->index_path();
       driver.add_sink(std::move(w), every);
     }
     const Trigger diagnostics_every = Trigger::every_time(cfg.diagnostics.interval > 0 ? cfg.diagnostics.interval
                                                                                       : cfg.time.output_interval);
-    if (cfg.output.diagnostics)
+    if (settings.output.diagnostics)
       driver.add_sink(std::make_unique<csv::DiagnosticsCsv>(dir / "diagnostics.csv", st.resume_time),
                       diagnostics_every);
     InsituRun insitu = start_insitu(
-        insitu_plan, cfg, dir, display, [&](const std::string& w) { log.error(w); },
+        insitu_plan, settings.insitu, dir, display, [&](const std::string& w) { log.error(w); },
         [&](const std::string& d) { log.file_only(d); });
     if (display.running()) log.line("  started Xvfb on display " + display.display() + " for rendering");
     if (insitu.sink) {
       log.line("  in situ: " + std::to_string(insitu_plan.scripts.size()) + " pipeline(s) -> " +
-               (dir / cfg.insitu.output).string());
+               (dir / settings.insitu.output).string());
       driver.add_sink(std::move(insitu.sink), insitu_plan.trigger);
     }
     // checkpoints: as the case asks, and always at the end or a stop
     Trigger ckpt_every;
-    ckpt_every.steps = cfg.checkpoint.every_steps;
-    ckpt_every.wall_seconds = cfg.checkpoint.every_seconds;
-    auto ckpt = std::make_unique<checkpoint::CheckpointSink>(dir / "checkpoints", st.source, cfg.checkpoint.keep,
+    ckpt_every.steps = settings.checkpoint.every_steps;
+    ckpt_every.wall_seconds = settings.checkpoint.every_seconds;
+    auto ckpt = std::make_unique<checkpoint::CheckpointSink>(dir / "checkpoints", st.source, settings.checkpoint.keep,
                                                              [&](const std::string& f) { log.file_only("checkpoint " + f); });
     const checkpoint::CheckpointSink* checkpoints = ckpt.get();
     driver.add_sink(std::move(ckpt), ckpt_every, true);
@@ -204,9 +211,9 @@ int run_case(const RunOptions& opt) {
     if (insitu.seconds)
       log.line("  in situ: " + std::to_string(insitu.calls()) + " calls, " + fmt(insitu.seconds()) + " s, " +
                fmt(100 * insitu.seconds() / std::max(wall, 1e-9), 3) + " % of the wall time; images and extracts in " +
-               (dir / cfg.insitu.output).string());
+               (dir / settings.insitu.output).string());
     if (!pvd.empty()) log.line("  particles: " + pvd.string() + " (open in ParaView)");
-    if (cfg.output.diagnostics) log.line("  diagnostics: " + (dir / "diagnostics.csv").string());
+    if (settings.output.diagnostics) log.line("  diagnostics: " + (dir / "diagnostics.csv").string());
   } catch (const std::exception& e) {
     log.error("error: " + std::string(e.what()));
     return 1;

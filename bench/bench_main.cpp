@@ -3,8 +3,8 @@
 // particles (fluid + boundary), steps, wall time, particle-steps per second,
 // microseconds per particle-step, peak memory and bytes per particle. No output is
 // written; the set-up is not timed.
+#include "app_settings.hpp"
 #include "yaml/case_error.hpp"
-#include "config/case_reader.hpp"
 #include "core/parallel.hpp"
 #include "run/solver.hpp"
 
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (threads > 0) df::set_threads(threads);
-    const df::CaseConfig cfg = df::read_case_file(file, overrides);
+    const df::CaseConfig cfg = df::app::read_run_case_file(file, overrides).cfg;  // output: is the app's
     auto solver = df::make_solver(cfg);
     solver->step();  // warm-up: first touch of every array
     const auto t0 = std::chrono::steady_clock::now();

@@ -1,4 +1,5 @@
 # script-version: 2.0
+# renders: yes
 """Erosion of the bed: a top view of the bed grid coloured by erosion depth (m, initial
 bed surface minus the static bed now; negative where material deposits) and a line plot
 of the centre-line erosion depth along the flume.

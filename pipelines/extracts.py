@@ -1,4 +1,5 @@
 # script-version: 2.0
+# renders: no
 """Extracts written during the run: <insitu>/diagnostics.csv, one row per call with the
 time, the front position, the entrained volume and the gauge thicknesses (the solver's
 diagnostics, as published on the "diagnostics" channel), and particle extracts

@@ -1,4 +1,5 @@
 # script-version: 2.0
+# renders: yes
 """Particles coloured by the pore-pressure ratio lambda = p_pw / p_tot (0 to 1): a side
 view of the channel's centre section and, in 3-D, a top view, framed on the flowing
 material. Writes <insitu>/pore_pressure_side_<step>.png (and _top_ in 3-D)."""

@@ -1,4 +1,5 @@
 # script-version: 2.0
+# renders: yes
 """Particles coloured by phase (boundary, debris, static sediment, mobile sediment),
 side view of the channel's centre section, framed on the flowing material.
 Writes <insitu>/yielded_phase_<step>.png."""

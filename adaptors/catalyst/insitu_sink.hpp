@@ -6,7 +6,7 @@
 #pragma once
 
 #include "catalyst/pipeline_script.hpp"
-#include "config/case_config.hpp"
+#include "catalyst/insitu_config.hpp"
 #include "run/driver.hpp"
 
 #include <cstddef>

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
 
 namespace df::catalyst {
 
@@ -28,12 +29,21 @@ Pipeline resolve_pipeline(const std::string& name_or_path, const std::filesystem
 }
 
 bool renders(const Pipeline& p) {
+  // the declaration among the script's leading comment lines
   std::ifstream in(p.script);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  return s.find("SaveScreenshot") != std::string::npos || s.find("CreateView") != std::string::npos ||
-         s.find("Render(") != std::string::npos;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    if (line[0] != '#') break;
+    std::istringstream words(line.substr(1));
+    std::string key, value;
+    words >> key >> value;
+    if (key == "renders:") {
+      if (value == "yes") return true;
+      if (value == "no") return false;
+      throw InsituError("pipeline " + p.name + ": '# renders:' must be yes or no (got '" + value + "')");
+    }
+  }
+  return true;  // undeclared: assume it renders (an X server is started if none is there)
 }
 
 }  // namespace df::catalyst

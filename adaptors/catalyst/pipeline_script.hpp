@@ -26,7 +26,9 @@ struct Pipeline {
 Pipeline resolve_pipeline(const std::string& name_or_path, const std::filesystem::path& shipped_dir,
                           const std::filesystem::path& base);
 
-// True if the script renders (creates a view or saves a screenshot).
+// Whether the script renders, as it declares in a leading comment line "# renders: yes"
+// (or no); a script that does not say is taken to render. Throws InsituError for a
+// declaration that is neither.
 bool renders(const Pipeline& p);
 
 }  // namespace df::catalyst

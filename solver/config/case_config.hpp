@@ -106,13 +106,6 @@ struct GuardConfig {
   Real speed_factor = 10;    // speeds must stay below this times the expected maximum speed
 };
 
-// Checkpoints of the full state, in <run>/checkpoints/.
-struct CheckpointConfig {
-  std::uint64_t every_steps = 0;  // 0: not by steps
-  Real every_seconds = 0;         // wall-clock seconds; 0: not by time
-  int keep = 3;                   // the newest this many are kept
-};
-
 struct PhaseChangeConfig {
   bool enabled = true;
   // yielded when the equivalent stress mu_eff g reaches this fraction of tau_y (0.8:
@@ -140,23 +133,6 @@ struct DiagnosticsConfig {
   Real centre_y = 0;
 };
 
-// In-situ pipelines (adaptors/catalyst), run every `every` seconds simulated or every
-// `every_steps` steps.
-struct InsituConfig {
-  std::vector<std::string> pipelines;  // shipped names (pipelines/<name>.py) or paths
-  Real every = 0;
-  std::uint64_t every_steps = 0;
-  std::array<int, 2> image_size{1280, 480};
-  std::string output = "insitu";       // folder in the run directory
-  int particle_extract_every = 10;     // extracts.py writes particles every this many calls
-  bool start_xvfb = true;              // start an X server for rendering when there is no DISPLAY
-};
-
-struct OutputConfig {
-  bool vtk = true;
-  bool diagnostics = true;
-};
-
 struct DomainConfig {
   bool given = false;  // else: bounding box of the particles plus a margin
   Vec3 min{0, 0, 0};
@@ -164,6 +140,8 @@ struct DomainConfig {
   std::array<bool, 3> periodic{false, false, false};
 };
 
+// The physics of a case. The application's settings (in situ, checkpoints, output) are
+// read from the same document by the application (app/app_settings.hpp).
 struct CaseConfig {
   std::string name;
   std::string source;  // path of the YAML file
@@ -177,10 +155,7 @@ struct CaseConfig {
   NumericsConfig numerics;
   PhaseChangeConfig phase_change;
   DiagnosticsConfig diagnostics;
-  InsituConfig insitu;
   GuardConfig guard;
-  CheckpointConfig checkpoint;
-  OutputConfig output;
 };
 
 }  // namespace df

@@ -149,7 +149,7 @@ void read_domain(YamlMap& root, CaseConfig& c) {
   d.finish();
 }
 
-CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
+CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector<std::string>& app_sections) {
   YamlMap root(doc, "", src);
   CaseConfig c;
   c.source = src.file;
@@ -214,35 +214,6 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
     d.finish();
   }
 
-  if (auto found = root.optional_map("insitu")) {
-    YamlMap& in = *found;
-    InsituConfig& ic = c.insitu;
-    const YAML::Node pl = in.child("pipelines");
-    const std::string pp = in.key_path("pipelines");
-    if (!pl.IsSequence() || pl.size() == 0) src.fail(pl, pp, "expected a list of pipeline names or script paths");
-    for (std::size_t k = 0; k < pl.size(); ++k) {
-      if (!pl[k].IsScalar()) src.fail(pl[k], pp, "expected a pipeline name or a script path");
-      ic.pipelines.push_back(pl[k].Scalar());
-    }
-    if (in.has("every") && in.has("every_steps")) in.fail("every_steps", "conflicts with 'every': give one");
-    ic.every = in.real("every", in.has("every_steps") ? 0.0 : c.time.output_interval, Range::non_negative());
-    ic.every_steps = static_cast<std::uint64_t>(in.integer("every_steps", 0, Range::non_negative()));
-    if (in.has("every") && ic.every == 0) in.fail("every", "must be > 0");
-    if (in.has("every_steps") && ic.every_steps == 0) in.fail("every_steps", "must be > 0");
-    const auto size = in.pair("image_size", std::array<Real, 2>{1280, 480});
-    for (int a = 0; a < 2; ++a) {
-      if (size[a] < 16 || size[a] > 8192 || size[a] != std::floor(size[a]))
-        in.fail("image_size", "expected [width, height] in whole pixels, 16 to 8192");
-      ic.image_size[static_cast<std::size_t>(a)] = static_cast<int>(size[a]);
-    }
-    ic.output = in.text("output", std::string("insitu"));
-    if (ic.output.empty() || ic.output.find("..") != std::string::npos || ic.output[0] == '/')
-      in.fail("output", "expected a folder name inside the run directory");
-    ic.particle_extract_every = in.integer("particle_extract_every", 10, Range::between(1, 1000000));
-    ic.start_xvfb = in.boolean("start_xvfb", true);
-    in.finish();
-  }
-
   if (auto found = root.optional_map("guard")) {
     YamlMap& g = *found;
     c.guard.enabled = g.boolean("enabled", true);
@@ -251,20 +222,8 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
     g.finish();
   }
 
-  if (auto found = root.optional_map("checkpoint")) {
-    YamlMap& k = *found;
-    c.checkpoint.every_steps = static_cast<std::uint64_t>(k.integer("every_steps", 0, Range::non_negative()));
-    c.checkpoint.every_seconds = k.real("every_seconds", 0.0, Range::non_negative());
-    c.checkpoint.keep = k.integer("keep", 3, Range::between(1, 1000));
-    k.finish();
-  }
-
-  if (auto found = root.optional_map("output")) {
-    YamlMap& o = *found;
-    c.output.vtk = o.boolean("vtk", true);
-    c.output.diagnostics = o.boolean("diagnostics", true);
-    o.finish();
-  }
+  // the application's sections: its reader (app/app_settings.cpp) checks them
+  for (const std::string& key : app_sections) root.child(key, false);
 
   for (int a = 0; a < c.dimension; ++a)
     if (c.domain.periodic[static_cast<std::size_t>(a)] && !c.domain.given)
@@ -277,10 +236,14 @@ CaseConfig load(const std::string& text, const std::string& source, const std::v
   YamlSource src;
   src.file = source;
   const YAML::Node doc = load_yaml_document(text, src, overrides);
-  return parse(doc, src);
+  return parse(doc, src, {});
 }
 
 }  // namespace
+
+CaseConfig read_case(const YAML::Node& doc, const YamlSource& src, const std::vector<std::string>& app_sections) {
+  return parse(doc, src, app_sections);
+}
 
 CaseConfig read_case_text(const std::string& text, const std::string& source,
                           const std::vector<std::string>& overrides) {
@@ -288,14 +251,7 @@ CaseConfig read_case_text(const std::string& text, const std::string& source,
 }
 
 CaseConfig read_case_file(const std::string& path, const std::vector<std::string>& overrides) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw CaseError(path + ": no such case file");
-  if (std::filesystem::is_directory(path, ec)) throw CaseError(path + ": is a directory, not a case file");
-  std::ifstream in(path);
-  if (!in) throw CaseError(path + ": cannot be read");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return load(buf.str(), path, overrides);
+  return load(read_document_file(path), path, overrides);
 }
 
 }  // namespace df

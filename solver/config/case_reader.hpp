@@ -1,6 +1,7 @@
 #pragma once
 
 #include "config/case_config.hpp"
+#include "yaml/yaml_map.hpp"
 #include "yaml/case_error.hpp"
 
 #include <string>
@@ -16,5 +17,10 @@ CaseConfig read_case_file(const std::string& path, const std::vector<std::string
 // Same, from text (tests); `source` names it in messages.
 CaseConfig read_case_text(const std::string& text, const std::string& source,
                           const std::vector<std::string>& overrides = {});
+
+// The same from a document (yaml/document.hpp). `app_sections` are top-level keys the
+// application reads itself from the same document (app/app_settings.cpp): left alone
+// here, and not reported as unknown.
+CaseConfig read_case(const YAML::Node& doc, const YamlSource& src, const std::vector<std::string>& app_sections);
 
 }  // namespace df

@@ -47,7 +47,7 @@ double lattice_neighbours(int dim, double r) {
 constexpr double kWallNeighbourShare = 0.25;
 
 template <int D>
-RunEstimate estimate(const CaseConfig& cfg) {
+RunEstimate estimate(const CaseConfig& cfg, bool vtk_output, bool insitu) {
   RunEstimate e;
   for (const auto& p : cfg.geometry) {
     const double n = count_seeds(p, D, cfg.dp);
@@ -77,11 +77,11 @@ RunEstimate estimate(const CaseConfig& cfg) {
   // outputs: the VTK sink's vertex cells (offsets and connectivity, 8-byte ids) and, in
   // 2-D, the vectors it widens to 3 components (position, velocity, displacement); a
   // checkpoint copies the state twice (the arrays and the serialised payload)
-  const double vtk = cfg.output.vtk ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
+  const double vtk = vtk_output ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
   const double checkpoint = 2 * n * (fb.state + vec);
   e.output = std::max(vtk, checkpoint);
   // the embedded Python and ParaView's modules, measured under Xvfb (docs/running.md)
-  e.insitu = cfg.insitu.pipelines.empty() ? 0 : 300.0 * 1024 * 1024;
+  e.insitu = !insitu ? 0 : 300.0 * 1024 * 1024;
   return e;
 }
 
@@ -91,8 +91,8 @@ double RunEstimate::peak_bytes() const {
   return fields + std::max(setup, lists) + output + insitu;
 }
 
-RunEstimate estimate_run(const CaseConfig& cfg) {
-  return cfg.dimension == 3 ? estimate<3>(cfg) : estimate<2>(cfg);
+RunEstimate estimate_run(const CaseConfig& cfg, bool vtk_output, bool insitu) {
+  return cfg.dimension == 3 ? estimate<3>(cfg, vtk_output, insitu) : estimate<2>(cfg, vtk_output, insitu);
 }
 
 std::string format_bytes(double b) {

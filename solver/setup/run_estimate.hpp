@@ -30,7 +30,8 @@ struct RunEstimate {
 };
 
 // Throws CaseError as the geometry does for a region smaller than dp.
-RunEstimate estimate_run(const CaseConfig& cfg);
+// `vtk_output`: particle files are written; `insitu`: the run has pipelines.
+RunEstimate estimate_run(const CaseConfig& cfg, bool vtk_output, bool insitu);
 
 // "1.23 GiB", "456 MiB", "7.8e+12 B" for the messages.
 std::string format_bytes(double bytes);

@@ -2,6 +2,8 @@
 
 #include "yaml/case_error.hpp"
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace df {
@@ -88,6 +90,17 @@ YAML::Node load_yaml_document(const std::string& text, YamlSource& src, const st
                         overrides[b] + ")");
   for (const auto& o : overrides) apply_override(doc, o, src);
   return doc;
+}
+
+std::string read_document_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw CaseError(path + ": no such case file");
+  if (std::filesystem::is_directory(path, ec)) throw CaseError(path + ": is a directory, not a case file");
+  std::ifstream in(path);
+  if (!in) throw CaseError(path + ": cannot be read");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
 }
 
 }  // namespace df

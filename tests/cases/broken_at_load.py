@@ -1,4 +1,5 @@
 # script-version: 2.0
+# renders: no
 # A pipeline that fails when Catalyst imports it (tests/insitu).
 from paraview.simple import TrivialProducer
 

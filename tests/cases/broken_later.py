@@ -1,4 +1,5 @@
 # script-version: 2.0
+# renders: no
 # A pipeline that works on its first call and fails on every later one (tests/insitu).
 from paraview.simple import TrivialProducer
 

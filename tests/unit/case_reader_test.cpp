@@ -1,5 +1,6 @@
 // Case files: a valid case reads into the struct with its defaults; each class of bad
 // input is refused with a one-line message naming the file, the line and the key.
+#include "app_settings.hpp"
 #include "shapes/box.hpp"
 #include "test_support.hpp"
 
@@ -146,6 +147,32 @@ TEST(CaseReader, MaterialLawsAsValues) {
   ASSERT_TRUE(std::holds_alternative<MohrCoulomb>(m.yield));
   EXPECT_NEAR(std::get<MohrCoulomb>(m.yield).tan_phi, 1.0, 1e-15);
   EXPECT_DOUBLE_EQ(std::get<MohrCoulomb>(m.yield).pore_support, 0.25);
+}
+
+// The application's sections come from the same document, read by the application; their
+// keys are checked like every other.
+TEST(CaseReader, ApplicationSettingsBesideThePhysics) {
+  const std::string text =
+      std::string(kValid) + "insitu: {pipelines: [extracts], every_steps: 5}\ncheckpoint: {keep: 2}\noutput: {vtk: false}\n";
+  const app::RunCase r = app::read_run_case_text(text, "tiny.yaml", {});
+  EXPECT_EQ(r.cfg.name, "tiny");
+  ASSERT_EQ(r.settings.insitu.pipelines.size(), 1u);
+  EXPECT_EQ(r.settings.insitu.every_steps, 5u);
+  EXPECT_EQ(r.settings.checkpoint.keep, 2);
+  EXPECT_FALSE(r.settings.output.vtk);
+  const auto error = [](const std::string& t) {
+    try {
+      app::read_run_case_text(t, "tiny.yaml", {});
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_TRUE(std::regex_search(error(std::string(kValid) + "output: {vtk: false, png: true}\n"),
+                                std::regex(R"(tiny\.yaml:\d+: output\.png: unknown key)")));
+  EXPECT_TRUE(std::regex_search(error(std::string(kValid) + "outputs: {vtk: false}\n"), std::regex(R"(outputs: unknown key)")));
+  // the physics alone does not read them
+  expect_error(std::string(kValid) + "output: {vtk: false}\n", R"(output: unknown key)");
 }
 
 TEST(CaseReader, NothingThatMoves) {
