@@ -4,19 +4,17 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "rheology/laws.hpp"
+#include "shapes/shape.hpp"
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace df {
-
-using Vec3 = std::array<Real, 3>;
-
-enum class Rheology { Newtonian, HBP };
-enum class YieldCriterion { None, Constant, MohrCoulomb, DruckerPrager };
 
 // Which yielding bed particles are softened by (3.9): those with debris in their support
 // (the paper's rule), or every yielding one (mobilised bed keeps its pore pressure).
@@ -37,16 +35,9 @@ struct MaterialConfig {
   Real density = 0;       // reference density rho_0 (dry or debris density)
   Real sound_speed = 0;   // C_s0; 0 = chosen from numerics.expected_max_speed
   Real gamma = 7;
-  Rheology rheology = Rheology::Newtonian;
   Real nu = 0;            // kinematic viscosity (K = rho nu for HBP)
-  Real m = 100;           // Papanastasiou exponent (HBP)
-  Real n = 1;             // power-law index (HBP)
-  YieldCriterion yield = YieldCriterion::None;
-  Real tau_y = 0;         // constant yield stress (Pa)
-  Real phi_deg = 0;       // friction angle (MC, DP)
-  Real cohesion = 0;      // cohesion (Pa)
-  Real pore_pressure_ratio = 0;  // MC only: share of the pressure carried by pore fluid
-  Real mu_max = 0;        // cap on the effective viscosity (Pa s); 0 = no cap
+  FlowLaw flow;           // rheology: newtonian or hbp (rheology/laws.hpp)
+  YieldLaw yield;         // yield: its criterion and parameters
   std::optional<SedimentConfig> sediment;  // present for bed materials
 
   // rho_0 the EOS uses: for a bed, rho_b + S (rho_sat - rho_b).
@@ -58,65 +49,26 @@ struct MaterialConfig {
 };
 
 enum class ParticleKind { Boundary, Fluid, Sediment };
-enum class Shape { Box, Tank, Polygon, Channel, Wall, Flume };
-enum class GateOpening { BottomUp, CentreOut };
-
-// A wall that opens: its particles are removed as the opened fraction f(t) (piecewise
-// linear through `schedule`, non-decreasing, 0 closed to 1 open) passes their place along
-// the opening (from the wall's start for bottom_up, from the channel centre outwards for
-// centre_out, which is bottom_up in 2-D).
-struct GateConfig {
-  GateOpening opening = GateOpening::BottomUp;
-  std::vector<std::array<Real, 2>> schedule;  // [t, f]
-};
 enum class InitialPressure { Hydrostatic, Zero };
 
-// A rigid placement: local coordinates are rotated by angle_deg in the x-z plane
-// (positive tilts local +x downwards, i.e. a slope descending along +x) and shifted
-// by origin.
-struct Frame {
-  Vec3 origin{0, 0, 0};
-  Real angle_deg = 0;
-};
-
+// One entry of the geometry list: a shape (shapes/, read through the registry) and
+// what fills it.
 struct PrimitiveConfig {
   std::string where;  // "case.yaml:40: geometry[2]", for messages
   int line = 0;
   ParticleKind kind = ParticleKind::Fluid;
   int material = 0;
-  Shape shape = Shape::Box;
+  std::string shape_key;               // box, tank, ...
+  std::shared_ptr<const Shape> shape;  // its own config, generator and count
   Frame frame;
   Vec3 velocity{0, 0, 0};
   InitialPressure pressure = InitialPressure::Hydrostatic;
-  // box and tank interior
-  Vec3 min{0, 0, 0};
-  Vec3 max{0, 0, 0};
-  // tank and channel walls
-  int layers = 3;
-  bool open_top = true;
-  // polygon: vertices in the local x-z plane, extruded over [width_min, width_max] in y (3-D)
-  std::vector<std::array<Real, 2>> vertices;
-  Real width_min = 0, width_max = 0;
-  // channel: floor along local x in [0, length], side walls at |y| = width/2 (3-D)
-  Real length = 0;
-  Real width = 0;
-  Real wall_height = 0;
-  bool end_wall_upstream = false;
-  bool end_wall_downstream = false;
-  // wall: a segment in the local x-z plane, `layers` thick on its `left` (or right) side
-  // looking from `from` to `to`, across [width_min, width_max] in 3-D
-  std::array<Real, 2> from{0, 0}, to{0, 0};
-  bool left = true;
-  std::optional<GateConfig> gate;
-  // flume: a floor along local x from `upstream` to `bend` at the frame's slope, then an
-  // arc of `radius` turning it up to `end_slope` (degrees, true), then `runout` straight;
-  // side walls `wall_height` high at |y| = width/2 in 3-D
-  Real upstream = 0;
-  Real bend = 0;
-  Real radius = 0;
-  Real slope = 0;      // the straight part's slope (degrees, true): sets the arc's turn
-  Real end_slope = 0;
-  Real runout = 0;
+
+  // The shape as its own type (tests, tools); throws std::bad_cast if it is another.
+  template <class S>
+  const S& shape_as() const {
+    return dynamic_cast<const S&>(*shape);
+  }
 };
 
 enum class ViscosityModel { Artificial, Laminar };
@@ -154,13 +106,6 @@ struct GuardConfig {
   Real speed_factor = 10;    // speeds must stay below this times the expected maximum speed
 };
 
-// Checkpoints of the full state, in <run>/checkpoints/.
-struct CheckpointConfig {
-  std::uint64_t every_steps = 0;  // 0: not by steps
-  Real every_seconds = 0;         // wall-clock seconds; 0: not by time
-  int keep = 3;                   // the newest this many are kept
-};
-
 struct PhaseChangeConfig {
   bool enabled = true;
   // yielded when the equivalent stress mu_eff g reaches this fraction of tau_y (0.8:
@@ -188,23 +133,6 @@ struct DiagnosticsConfig {
   Real centre_y = 0;
 };
 
-// In-situ pipelines (adaptors/catalyst), run every `every` seconds simulated or every
-// `every_steps` steps.
-struct InsituConfig {
-  std::vector<std::string> pipelines;  // shipped names (pipelines/<name>.py) or paths
-  Real every = 0;
-  std::uint64_t every_steps = 0;
-  std::array<int, 2> image_size{1280, 480};
-  std::string output = "insitu";       // folder in the run directory
-  int particle_extract_every = 10;     // extracts.py writes particles every this many calls
-  bool start_xvfb = true;              // start an X server for rendering when there is no DISPLAY
-};
-
-struct OutputConfig {
-  bool vtk = true;
-  bool diagnostics = true;
-};
-
 struct DomainConfig {
   bool given = false;  // else: bounding box of the particles plus a margin
   Vec3 min{0, 0, 0};
@@ -212,6 +140,8 @@ struct DomainConfig {
   std::array<bool, 3> periodic{false, false, false};
 };
 
+// The physics of a case. The application's settings (in situ, checkpoints, output) are
+// read from the same document by the application (app/app_settings.hpp).
 struct CaseConfig {
   std::string name;
   std::string source;  // path of the YAML file
@@ -225,10 +155,7 @@ struct CaseConfig {
   NumericsConfig numerics;
   PhaseChangeConfig phase_change;
   DiagnosticsConfig diagnostics;
-  InsituConfig insitu;
   GuardConfig guard;
-  CheckpointConfig checkpoint;
-  OutputConfig output;
 };
 
 }  // namespace df

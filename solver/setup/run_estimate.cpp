@@ -47,7 +47,7 @@ double lattice_neighbours(int dim, double r) {
 constexpr double kWallNeighbourShare = 0.25;
 
 template <int D>
-RunEstimate estimate(const CaseConfig& cfg) {
+RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
   RunEstimate e;
   for (const auto& p : cfg.geometry) {
     const double n = count_seeds(p, D, cfg.dp);
@@ -77,7 +77,7 @@ RunEstimate estimate(const CaseConfig& cfg) {
   // 2-D, the vectors it widens to 3 components (position, velocity, displacement), which
   // VTK's allocator keeps after the write; a checkpoint copies the state once (the file
   // is streamed from that copy)
-  const double vtk = cfg.output.vtk ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
+  const double vtk = vtk_output ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
   const double checkpoint = n * (fb.state + vec);
   e.output = vtk + checkpoint;
   return e;
@@ -89,8 +89,8 @@ double RunEstimate::peak_bytes() const {
   return fields + std::max(setup, lists) + output + insitu;
 }
 
-RunEstimate estimate_run(const CaseConfig& cfg) {
-  return cfg.dimension == 3 ? estimate<3>(cfg) : estimate<2>(cfg);
+RunEstimate estimate_run(const CaseConfig& cfg, bool vtk_output) {
+  return cfg.dimension == 3 ? estimate<3>(cfg, vtk_output) : estimate<2>(cfg, vtk_output);
 }
 
 std::string format_bytes(double b) {

@@ -31,7 +31,8 @@ struct RunEstimate {
 };
 
 // Throws CaseError as the geometry does for a region smaller than dp.
-RunEstimate estimate_run(const CaseConfig& cfg);
+// `vtk_output`: particle files are written (output.vtk, an application setting).
+RunEstimate estimate_run(const CaseConfig& cfg, bool vtk_output = true);
 
 // "456 MiB", "1.23 GiB", "2.2 TiB", "7.8e+18 B" for the messages.
 std::string format_bytes(double bytes);

@@ -1,5 +1,7 @@
 // Case files: a valid case reads into the struct with its defaults; each class of bad
 // input is refused with a one-line message naming the file, the line and the key.
+#include "app_settings.hpp"
+#include "shapes/box.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -47,11 +49,11 @@ TEST(CaseReader, ValidCaseAndDefaults) {
   ASSERT_EQ(c.materials.size(), 1u);
   EXPECT_EQ(c.materials[0].name, "water");
   EXPECT_DOUBLE_EQ(c.materials[0].gamma, 7.0);
-  EXPECT_EQ(c.materials[0].rheology, Rheology::Newtonian);
+  EXPECT_TRUE(std::holds_alternative<Newtonian>(c.materials[0].flow));
   ASSERT_EQ(c.geometry.size(), 2u);
-  EXPECT_EQ(c.geometry[0].shape, Shape::Tank);
+  EXPECT_EQ(c.geometry[0].shape_key, "tank");
   EXPECT_EQ(c.geometry[0].kind, ParticleKind::Boundary);
-  EXPECT_EQ(c.geometry[0].layers, 3);
+  EXPECT_EQ(c.geometry[0].shape_as<TankShape>().layers, 3);
   EXPECT_EQ(c.geometry[1].kind, ParticleKind::Fluid);
   EXPECT_DOUBLE_EQ(c.gravity[1], -9.81);
   EXPECT_DOUBLE_EQ(c.numerics.cfl, 0.2);
@@ -66,11 +68,11 @@ TEST(CaseReader, ValidCaseAndDefaults) {
 // matter in 3-D (widths) are read and ignored.
 TEST(CaseReader, ThreeDimensionalVectorsInTwoDimensions) {
   const CaseConfig c = read_case_text(with("max: [0.1, 0.1]", "max: [0.1, 7.0, 0.1]"), "tiny.yaml");
-  EXPECT_DOUBLE_EQ(c.geometry[1].max[0], 0.1);
-  EXPECT_DOUBLE_EQ(c.geometry[1].max[1], 0.1);
+  EXPECT_DOUBLE_EQ(c.geometry[1].shape_as<BoxShape>().max[0], 0.1);
+  EXPECT_DOUBLE_EQ(c.geometry[1].shape_as<BoxShape>().max[1], 0.1);
   expect_error(with("max: [0.1, 0.1]", "max: [0.1, y, 0.1]"), R"(box\.max: expected a number, got 'y')");
   const CaseConfig w = read_case_text(with("  - box: {min: [0, 0], max: [0.1, 0.1]}", "  - polygon: {vertices: [[0, 0], [0.1, 0], [0, 0.1]], width: [-1, 1]}"), "tiny.yaml");
-  EXPECT_EQ(w.geometry[1].shape, Shape::Polygon);
+  EXPECT_EQ(w.geometry[1].shape_key, "polygon");
 }
 
 TEST(CaseReader, OverridesFromTheCommandLine) {
@@ -124,6 +126,53 @@ TEST(CaseReader, ConflictingKeys) {
                R"(geometry\[1\]\.tank: conflicts with 'box')");
   expect_error(with("    density: 1000\n", "    density: 1000\n    yield: {criterion: constant, tau_y: 1}\n"),
                R"(materials\.water\.yield: only used with rheology: hbp)");
+  const std::string hbp = "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n";
+  expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: drucker_prager, phi: 30, tau_y: 1}\n"),
+               R"(materials\.water\.yield\.tau_y: only used with criterion: constant)");
+  expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: constant, tau_y: 1, phi: 30}\n"),
+               R"(materials\.water\.yield\.phi: only used with criterion: mohr_coulomb or drucker_prager)");
+  expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: drucker_prager, phi: 30, pore_pressure_ratio: 0.5}\n"),
+               R"(materials\.water\.yield\.pore_pressure_ratio: only used with criterion: mohr_coulomb)");
+}
+
+// The laws a case names arrive in the config as values, their derived constants computed.
+TEST(CaseReader, MaterialLawsAsValues) {
+  const CaseConfig c = read_case_text(
+      with("    density: 1000\n", "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n    mu_max: 50\n"
+                                   "    yield: {criterion: mohr_coulomb, phi: 45, pore_pressure_ratio: 0.25}\n"),
+      "tiny.yaml");
+  const MaterialConfig& m = c.materials[0];
+  ASSERT_TRUE(std::holds_alternative<HBP>(m.flow));
+  EXPECT_DOUBLE_EQ(std::get<HBP>(m.flow).mu_max, 50.0);
+  ASSERT_TRUE(std::holds_alternative<MohrCoulomb>(m.yield));
+  EXPECT_NEAR(std::get<MohrCoulomb>(m.yield).tan_phi, 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(std::get<MohrCoulomb>(m.yield).pore_support, 0.25);
+}
+
+// The application's sections come from the same document, read by the application; their
+// keys are checked like every other.
+TEST(CaseReader, ApplicationSettingsBesideThePhysics) {
+  const std::string text =
+      std::string(kValid) + "insitu: {pipelines: [extracts], every_steps: 5}\ncheckpoint: {keep: 2}\noutput: {vtk: false}\n";
+  const app::RunCase r = app::read_run_case_text(text, "tiny.yaml", {});
+  EXPECT_EQ(r.cfg.name, "tiny");
+  ASSERT_EQ(r.settings.insitu.pipelines.size(), 1u);
+  EXPECT_EQ(r.settings.insitu.every_steps, 5u);
+  EXPECT_EQ(r.settings.checkpoint.keep, 2);
+  EXPECT_FALSE(r.settings.output.vtk);
+  const auto error = [](const std::string& t) {
+    try {
+      app::read_run_case_text(t, "tiny.yaml", {});
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_TRUE(std::regex_search(error(std::string(kValid) + "output: {vtk: false, png: true}\n"),
+                                std::regex(R"(tiny\.yaml:\d+: output\.png: unknown key)")));
+  EXPECT_TRUE(std::regex_search(error(std::string(kValid) + "outputs: {vtk: false}\n"), std::regex(R"(outputs: unknown key)")));
+  // the physics alone does not read them
+  expect_error(std::string(kValid) + "output: {vtk: false}\n", R"(output: unknown key)");
 }
 
 TEST(CaseReader, NothingThatMoves) {

@@ -5,11 +5,16 @@
 #include "config/case_reader.hpp"
 #include "setup/geometry.hpp"
 #include "setup/run_estimate.hpp"
+#include "shapes/box.hpp"
+#include "shapes/channel.hpp"
+#include "shapes/polygon.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,7 +38,7 @@ std::vector<CaseRun> shipped_cases() {
 }
 
 TEST(RunEstimate, CountsEveryShapeOfEveryShippedCaseExactly) {
-  int shapes_seen[6] = {0, 0, 0, 0, 0, 0};
+  std::map<std::string, int> shapes_seen;
   for (const CaseRun& r : shipped_cases()) {
     const CaseConfig cfg = read_case_file(r.file, r.overrides);
     double boundary = 0, fluid = 0, sediment = 0;
@@ -41,7 +46,7 @@ TEST(RunEstimate, CountsEveryShapeOfEveryShippedCaseExactly) {
       const double made = static_cast<double>(generate(p, cfg.dimension, cfg.dp).size());
       EXPECT_EQ(count_seeds(p, cfg.dimension, cfg.dp), made) << r.file << " " << p.where;
       (p.kind == ParticleKind::Boundary ? boundary : p.kind == ParticleKind::Fluid ? fluid : sediment) += made;
-      ++shapes_seen[static_cast<int>(p.shape)];
+      ++shapes_seen[p.shape_key];
     }
     const RunEstimate e = estimate_run(cfg);
     EXPECT_EQ(e.boundary, boundary) << r.file;
@@ -49,14 +54,20 @@ TEST(RunEstimate, CountsEveryShapeOfEveryShippedCaseExactly) {
     EXPECT_EQ(e.sediment, sediment) << r.file;
   }
   // every shape but the channel (no shipped case has one; ChannelsWithAndWithoutEndWalls)
-  for (Shape s : {Shape::Box, Shape::Tank, Shape::Polygon, Shape::Wall, Shape::Flume})
-    EXPECT_GT(shapes_seen[static_cast<int>(s)], 0) << "no shipped case has shape " << static_cast<int>(s);
+  for (const char* key : {"box", "tank", "polygon", "wall", "flume"})
+    EXPECT_GT(shapes_seen[key], 0) << "no shipped case has a " << key;
+}
+
+template <class S>
+PrimitiveConfig entry(const S& shape) {
+  PrimitiveConfig p;
+  p.where = "geometry[0]";
+  p.shape = std::make_shared<S>(shape);
+  return p;
 }
 
 TEST(RunEstimate, ChannelsWithAndWithoutEndWalls) {
-  PrimitiveConfig c;
-  c.where = "geometry[0]";
-  c.shape = Shape::Channel;
+  ChannelShape c;
   c.length = 0.5;
   c.width = 0.1;
   c.layers = 3;
@@ -66,30 +77,29 @@ TEST(RunEstimate, ChannelsWithAndWithoutEndWalls) {
         c.end_wall_upstream = ends;
         c.end_wall_downstream = !ends;
         c.wall_height = height;
-        EXPECT_EQ(count_seeds(c, dim, 0.01), static_cast<double>(generate(c, dim, 0.01).size()))
+        const PrimitiveConfig p = entry(c);
+        EXPECT_EQ(count_seeds(p, dim, 0.01), static_cast<double>(generate(p, dim, 0.01).size()))
             << dim << "-D, ends " << ends << ", wall height " << height;
       }
 }
 
 TEST(RunEstimate, ClosedTankAndPolygonIn3D) {
-  PrimitiveConfig t;
-  t.where = "geometry[0]";
-  t.shape = Shape::Tank;
+  TankShape t;
   t.min = {0, 0, 0};
   t.max = {0.1, 0.07, 0.05};
   t.layers = 2;
   t.open_top = false;
-  EXPECT_EQ(count_seeds(t, 3, 0.01), static_cast<double>(generate(t, 3, 0.01).size()));
-  PrimitiveConfig p;
-  p.where = "geometry[1]";
-  p.shape = Shape::Polygon;
-  p.vertices = {{0, 0}, {0.3, 0}, {0.3, 0.05}, {0.1, 0.2}};
-  p.width_min = -0.05;
-  p.width_max = 0.05;
-  EXPECT_EQ(count_seeds(p, 3, 0.01), static_cast<double>(generate(p, 3, 0.01).size()));
+  const PrimitiveConfig tank = entry(t);
+  EXPECT_EQ(count_seeds(tank, 3, 0.01), static_cast<double>(generate(tank, 3, 0.01).size()));
+  PolygonShape g;
+  g.vertices = {{0, 0}, {0.3, 0}, {0.3, 0.05}, {0.1, 0.2}};
+  g.width_min = -0.05;
+  g.width_max = 0.05;
+  const PrimitiveConfig poly = entry(g);
+  EXPECT_EQ(count_seeds(poly, 3, 0.01), static_cast<double>(generate(poly, 3, 0.01).size()));
   // beyond 4 million lattice points (3000 x 2000 at 1e-4 m) the polygon is counted by
   // its area, 0.035 m^2 (shoelace: (0.015 + 0.055) / 2)
-  EXPECT_NEAR(count_seeds(p, 2, 1e-4), 0.035 / 1e-8, 1.0);
+  EXPECT_NEAR(count_seeds(poly, 2, 1e-4), 0.035 / 1e-8, 1.0);
 }
 
 TEST(RunEstimate, MistakenSpacingIsEstimatedAtOnce) {
