@@ -2,6 +2,7 @@
 // particles generate() makes, for every shape of every shipped case (2-D and 3-D), and
 // a mistaken dp estimated at once. The memory figure itself is checked against the
 // measured peak of whole runs in tests/cli (memory_estimate.cmake).
+#include "app_settings.hpp"
 #include "config/case_reader.hpp"
 #include "setup/geometry.hpp"
 #include "setup/run_estimate.hpp"
@@ -40,7 +41,8 @@ std::vector<CaseRun> shipped_cases() {
 TEST(RunEstimate, CountsEveryShapeOfEveryShippedCaseExactly) {
   std::map<std::string, int> shapes_seen;
   for (const CaseRun& r : shipped_cases()) {
-    const CaseConfig cfg = read_case_file(r.file, r.overrides);
+    // the shipped cases have the application's sections too (in situ, output)
+    const CaseConfig cfg = app::read_run_case_file(r.file, r.overrides).cfg;
     double boundary = 0, fluid = 0, sediment = 0;
     for (const auto& p : cfg.geometry) {
       const double made = static_cast<double>(generate(p, cfg.dimension, cfg.dp).size());
