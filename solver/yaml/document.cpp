@@ -83,11 +83,6 @@ YAML::Node load_yaml_document(const std::string& text, YamlSource& src, const st
   }
   if (!doc || doc.IsNull()) throw CaseError(source + ": the file is empty");
   check_duplicate_keys(doc, src);
-  for (std::size_t a = 0; a < overrides.size(); ++a)
-    for (std::size_t b = 0; b < a; ++b)
-      if (overrides[a].substr(0, overrides[a].find('=')) == overrides[b].substr(0, overrides[b].find('=')))
-        throw CaseError(source + ": --set " + overrides[a] + ": the key is set twice on the command line (also --set " +
-                        overrides[b] + ")");
   for (const auto& o : overrides) apply_override(doc, o, src);
   return doc;
 }
