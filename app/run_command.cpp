@@ -59,7 +59,8 @@ struct Start {
 // The particles and memory the case asks for, refused before anything is built when
 // they do not fit (a mistaken dp).
 void estimate_and_check(const RunOptions& opt, Start& s) {
-  s.estimate = estimate_run(s.cfg, s.settings.output.vtk, !s.settings.insitu.pipelines.empty());
+  s.estimate = estimate_run(s.cfg, s.settings.output.vtk);
+  s.estimate.insitu = insitu_memory_estimate(s.cfg, s.settings.insitu, opt);
   s.start_rss = resident_memory();
   check_memory(s.cfg, s.estimate, opt.max_memory);
   s.notes.push_back(describe(s.estimate));
@@ -206,8 +207,8 @@ int run_case(const RunOptions& opt) {
              " particles, wall " + fmt(wall) + " s, " + fmt(n * steps / std::max(wall, 1e-9)) +
              " particle-steps/s, " + std::to_string(solver.removed_count()) + " particles left the domain");
     for (const auto& line : stats.summary()) log.line("  " + line);
-    log.line("  peak memory " + format_bytes(peak_resident_memory()) + " (estimated " +
-             format_bytes(st.estimate.peak_bytes() + st.start_rss) + ")");
+    log.line("  peak memory " + fmt(peak_resident_memory() / 1048576.0, 5) + " MiB (estimated " +
+             fmt((st.estimate.peak_bytes() + st.start_rss) / 1048576.0, 5) + " MiB)");
     if (insitu.seconds)
       log.line("  in situ: " + std::to_string(insitu.calls()) + " calls, " + fmt(insitu.seconds()) + " s, " +
                fmt(100 * insitu.seconds() / std::max(wall, 1e-9), 3) + " % of the wall time; images and extracts in " +

@@ -47,7 +47,7 @@ double lattice_neighbours(int dim, double r) {
 constexpr double kWallNeighbourShare = 0.25;
 
 template <int D>
-RunEstimate estimate(const CaseConfig& cfg, bool vtk_output, bool insitu) {
+RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
   RunEstimate e;
   for (const auto& p : cfg.geometry) {
     const double n = count_seeds(p, D, cfg.dp);
@@ -67,21 +67,19 @@ RunEstimate estimate(const CaseConfig& cfg, bool vtk_output, bool insitu) {
   // the simulation's order_ (sort) and keep_ (removal, phase change) scratch
   const double sim_scratch = sizeof(std::uint32_t) + sizeof(std::uint8_t);
   e.fields = n * (fb.state + fb.derived + sort_scratch + sim_scratch);
-  // lists: index, per-chunk build buffers (as large again), counts and offsets, the
-  // positions at the build; the cell grid's key and cursor per particle
-  e.lists = e.list_entries * 2 * sizeof(std::uint32_t) + n * (2 * sizeof(std::uint32_t) + vec) +
-            n * 2 * sizeof(std::uint32_t);
+  // lists: the index and the offsets, the positions at the build; the cell grid's key and
+  // cursor per particle
+  e.lists = e.list_entries * sizeof(std::uint32_t) + n * (sizeof(std::uint32_t) + vec) + n * 2 * sizeof(std::uint32_t);
   // set-up: every primitive's seeds at once, the region index and the overlap check's
   // sorted copy of the positions and its order; the lists do not exist yet
   e.setup = n * (sizeof(Seed) + sizeof(std::uint16_t) + vec + sizeof(std::uint32_t));
   // outputs: the VTK sink's vertex cells (offsets and connectivity, 8-byte ids) and, in
-  // 2-D, the vectors it widens to 3 components (position, velocity, displacement); a
-  // checkpoint copies the state twice (the arrays and the serialised payload)
+  // 2-D, the vectors it widens to 3 components (position, velocity, displacement), which
+  // VTK's allocator keeps after the write; a checkpoint copies the state once (the file
+  // is streamed from that copy)
   const double vtk = vtk_output ? n * (16 + (D == 2 ? 3 * 3 * real : 0)) : 0;
-  const double checkpoint = 2 * n * (fb.state + vec);
-  e.output = std::max(vtk, checkpoint);
-  // the embedded Python and ParaView's modules, measured under Xvfb (docs/running.md)
-  e.insitu = !insitu ? 0 : 300.0 * 1024 * 1024;
+  const double checkpoint = n * (fb.state + vec);
+  e.output = vtk + checkpoint;
   return e;
 }
 
@@ -91,20 +89,23 @@ double RunEstimate::peak_bytes() const {
   return fields + std::max(setup, lists) + output + insitu;
 }
 
-RunEstimate estimate_run(const CaseConfig& cfg, bool vtk_output, bool insitu) {
-  return cfg.dimension == 3 ? estimate<3>(cfg, vtk_output, insitu) : estimate<2>(cfg, vtk_output, insitu);
+RunEstimate estimate_run(const CaseConfig& cfg, bool vtk_output) {
+  return cfg.dimension == 3 ? estimate<3>(cfg, vtk_output) : estimate<2>(cfg, vtk_output);
 }
 
 std::string format_bytes(double b) {
   char buf[64];
-  if (b >= 1024.0 * 1024 * 1024 * 1024 * 1024)
+  const double kib = 1024.0, mib = kib * kib, gib = mib * kib, tib = gib * kib;
+  if (b >= 1024 * tib)
     std::snprintf(buf, sizeof buf, "%.2g B", b);
-  else if (b >= 1024.0 * 1024 * 1024)
-    std::snprintf(buf, sizeof buf, "%.3g GiB", b / (1024.0 * 1024 * 1024));
-  else if (b >= 1024.0 * 1024)
-    std::snprintf(buf, sizeof buf, "%.3g MiB", b / (1024.0 * 1024));
+  else if (b >= tib)
+    std::snprintf(buf, sizeof buf, "%.3g TiB", b / tib);
+  else if (b >= gib)
+    std::snprintf(buf, sizeof buf, "%.3g GiB", b / gib);
+  else if (b >= mib)
+    std::snprintf(buf, sizeof buf, "%.3g MiB", b / mib);
   else
-    std::snprintf(buf, sizeof buf, "%.3g KiB", b / 1024.0);
+    std::snprintf(buf, sizeof buf, "%.3g KiB", b / kib);
   return buf;
 }
 
