@@ -50,10 +50,12 @@ InsituRun start_insitu(const InsituPlan& plan, const CaseConfig& cfg, const std:
     pipelines.push_back(p);
   }
   auto sink = std::make_unique<catalyst::CatalystSink>(std::move(pipelines), cfg.insitu, run_dir / cfg.insitu.output,
-                                                       DEBRISFLOW_PIPELINES_DIR, std::move(warn), std::move(detail));
+                                                       run_dir, DEBRISFLOW_PIPELINES_DIR, std::move(warn), std::move(detail));
   catalyst::CatalystSink* raw = sink.get();
   run.seconds = [raw] { return raw->seconds(); };
   run.calls = [raw] { return raw->calls(); };
+  run.end_seconds = [raw] { return raw->end_seconds(); };
+  run.end_notes = [raw] { return raw->end_notes(); };
   run.sink = std::move(sink);
 #else
   (void)display;

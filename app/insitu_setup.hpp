@@ -30,6 +30,8 @@ struct InsituRun {
   std::unique_ptr<OutputSink> sink;  // null when no pipeline runs
   std::function<double()> seconds;   // wall time in the pipelines, while the sink lives
   std::function<std::size_t()> calls;
+  std::function<double()> end_seconds;  // the movies and summary at the end
+  std::function<std::vector<std::string>()> end_notes;
 };
 
 // Starts `display` if a pipeline renders and there is no DISPLAY, and builds the Catalyst

@@ -189,6 +189,16 @@ int run_case(const RunOptions& opt) {
       log.line("  in situ: " + std::to_string(insitu.calls()) + " calls, " + fmt(insitu.seconds()) + " s, " +
                fmt(100 * insitu.seconds() / std::max(wall, 1e-9), 3) + " % of the wall time; images and extracts in " +
                (dir / cfg.insitu.output).string());
+    if (insitu.end_notes) {
+      for (const auto& note : insitu.end_notes()) {
+        if (note.rfind("warning:", 0) == 0)
+          log.error("  " + note);
+        else
+          log.line("  " + note);
+      }
+      if (!insitu.end_notes().empty())
+        log.line("  in situ at the end (movies, summary): " + fmt(insitu.end_seconds()) + " s");
+    }
     if (!pvd.empty()) log.line("  particles: " + pvd.string() + " (open in ParaView)");
     if (cfg.output.diagnostics) log.line("  diagnostics: " + (dir / "diagnostics.csv").string());
   } catch (const std::exception& e) {

@@ -1,43 +1,57 @@
 # script-version: 2.0
-"""Particles coloured by the pore-pressure ratio lambda = p_pw / p_tot (0 to 1): a side
-view of the channel's centre section and, in 3-D, a top view, framed on the flowing
-material. Writes <insitu>/pore_pressure_side_<step>.png (and _top_ in 3-D)."""
+"""Particles coloured by the pore-pressure ratio lambda = p_pw / p_tot, over the fixed
+range insitu.ranges.lambda (walls grey): a side view that follows the front (as
+yielded_phase.py) and, in 3-D, a top view of the same window.
+Writes <insitu>/pore_pressure_side_<step>.png (and _top_ in 3-D) every
+insitu.render_every calls (the adaptor calls rendering pipelines only then)."""
 from paraview import catalyst
-from paraview.simple import CreateView, Show, TrivialProducer
+from paraview.simple import ColorBy, CreateView, Show, TrivialProducer
 
 import debrisflow_insitu as df
 
 particles = TrivialProducer(registrationName="particles")
-size = df.image_size()
-views = {}
-displays = {}
-labels = {}
-moving = df.flowing(particles)
+diagnostics = TrivialProducer(registrationName="diagnostics")
+material = df.states(particles, 1, 3, "material")
+side = None
+top = None
 
 options = catalyst.Options()
 
 
-def _setup():
-    sides = ["side"] if df.dimension() == 2 else ["side", "top"]
-    for side in sides:
-        view = CreateView("RenderView")
-        df.white_background(view, size)
-        source = df.section(particles) if side == "side" else particles
-        display = Show(source, view)
-        display.SetRepresentationType("Points")
-        df.color_legend(display, view, "lambda", "pore-pressure ratio lambda (-)", "Blue Orange (divergent)", [0.0, 1.0])
-        views[side], displays[side], labels[side] = view, display, df.time_label(view)
+def _colour(display, view, exaggerate):
+    df.color_legend(display, view, "lambda", "pore-pressure ratio p_pw / p_tot (-)",
+                    "Blue Orange (divergent)", df.lambda_range())
+    walls = Show(df.boxes(df.section(df.states(particles, 0, 0, "walls")), "walls"), view)
+    df.flat(walls)
+    walls.ColorArrayName = ["POINTS", ""]
+    walls.AmbientColor = [0.75, 0.75, 0.75]
+    walls.DiffuseColor = [0.75, 0.75, 0.75]
+    exaggerate(walls)
+
+
+def _top_view():
+    view = CreateView("RenderView")
+    df.white_background(view, df.image_size())
+    shown = Show(material, view)
+    shown.SetRepresentationType("Points")
+    df.color_legend(shown, view, "lambda", "pore-pressure ratio lambda (-)", "Blue Orange (divergent)",
+                    df.lambda_range())
+    return view, shown, df.text_label(view)
 
 
 def catalyst_execute(info):
+    global side, top
     df.begin(info)
-    if not views:
-        _setup()
-    b = df.bounds_of(moving, info.time)
-    if not df.valid(b):
+    if side is None:
+        side = df.SideView(particles, diagnostics, "pore_pressure_side", _colour, shown=material)
+        if df.dimension() == 3:
+            top = _top_view()
+    front, (x0, x1) = side.render(info)
+    if top is not None:
+        view, shown, label = top
         b = df.bounds_of(particles, info.time)
-    for side, view in views.items():
-        df.update_time(labels[side], info, view)
-        df.frame(view, b, side)
-        df.point_size(displays[side], view)
-        df.save_image(view, "pore_pressure_" + side, info, size)
+        df.frame(view, [x0, x1, b[2], b[3], b[4], b[5]], "top")
+        df.point_size(shown, view)
+        label.Text = side.title.Text
+        view.ViewTime = info.time
+        df.write_png([df.grab(view)], df.image_path("pore_pressure_top", info))

@@ -13,6 +13,7 @@ packages=(
   paraview paraview-dev python3-paraview
   xvfb xauth
   python3-matplotlib   # scripts/compare_flume.py and scripts/figures.py plots
+  ffmpeg               # the in-situ frames assembled into movies at the end of a run
   # ParaView's exported VTK targets name these (see docs/ARCHITECTURE.md, "Build")
   libfreetype-dev libx11-dev libglew-dev libxml2-dev libopenmpi-dev libboost-dev
   libhdf5-openmpi-dev libnetcdf-dev

@@ -16,6 +16,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTable.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -65,21 +66,50 @@ vtkSmartPointer<vtkTable> make_table(const StateView& s) {
 
 void set_env(const char* name, const std::string& value) { setenv(name, value.c_str(), 1); }
 
+std::string pair_text(const std::array<Real, 2>& v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v[0] << ',' << v[1];
+  return o.str();
+}
+
+// The final bed, one row per cell: x, y and every bed field (the summary's erosion profile).
+void write_bed(const StateView& s, const std::filesystem::path& path) {
+  const BedView& b = s.bed;
+  std::ofstream out(path);
+  out.precision(8);
+  out << "x,y";
+  for (const auto& f : b.fields) out << ',' << f.name;
+  out << '\n';
+  for (int j = 0; j < b.dims[1]; ++j)
+    for (int i = 0; i < b.dims[0]; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(b.dims[0]) + static_cast<std::size_t>(i);
+      out << b.origin[0] + (i + 0.5) * b.cell << ',' << (s.dimension == 3 ? b.origin[1] + (j + 0.5) * b.cell : 0.0);
+      for (const auto& f : b.fields) out << ',' << static_cast<const double*>(f.data)[k];
+      out << '\n';
+    }
+}
+
 }  // namespace
 
 struct CatalystSink::Impl {
   std::vector<Pipeline> pipelines;
   InsituConfig cfg;
   std::filesystem::path out;
+  std::filesystem::path run_dir;
   std::filesystem::path helper_dir;
   std::function<void(const std::string&)> warn, detail;
 
   vtkSmartPointer<vtkCPProcessor> processor;
   std::vector<vtkSmartPointer<vtkCPPythonScriptV2Pipeline>> scripts;
   std::vector<int> failures;
+  std::vector<bool> rendering;  // the pipeline renders: runs every render_every-th call only
+  std::vector<bool> active;     // not switched off after failures
   vtkSmartPointer<vtkCPDataDescription> description;
   vtkSmartPointer<OutputCapture> capture;
   double seconds = 0;
+  double end_seconds = 0;
+  std::vector<std::string> end_notes;
   std::size_t calls = 0;
   bool initialised = false;
 
@@ -105,6 +135,16 @@ struct CatalystSink::Impl {
     description->GetInputDescriptionByName("bed")->SetGrid(bed);
     description->GetInputDescriptionByName("diagnostics")->SetGrid(table);
     const bool first = calls == 0;
+    // images every render_every-th call, the first included; the other pipelines every call
+    const bool render_due = calls % static_cast<std::size_t>(std::max(1, cfg.render_every)) == 0;
+    processor->RemoveAllPipelines();
+    bool any = false;
+    for (std::size_t k = 0; k < scripts.size(); ++k)
+      if (active[k] && (render_due || !rendering[k])) {
+        processor->AddPipeline(scripts[k]);
+        any = true;
+      }
+    if (!any) return;
     // ParaView's import of a script on the first call warns that the channels' time
     // "is not after the last": harmless, and only then, so warnings are held back once
     const auto verbosity = vtkLogger::GetCurrentVerbosityCutoff();
@@ -123,7 +163,7 @@ struct CatalystSink::Impl {
     msg << "warning: pipeline " << (k >= 0 ? pipelines[static_cast<std::size_t>(k)].name : who) << " failed at step "
         << s.step << " (t = " << s.time << " s): " << why;
     if (k >= 0 && ++failures[static_cast<std::size_t>(k)] >= kMaxFailures) {
-      processor->RemovePipeline(scripts[static_cast<std::size_t>(k)]);
+      active[static_cast<std::size_t>(k)] = false;
       msg << "; switched off after " << kMaxFailures << " failures";
     }
     if (warn) warn(msg.str());
@@ -131,12 +171,13 @@ struct CatalystSink::Impl {
 };
 
 CatalystSink::CatalystSink(std::vector<Pipeline> pipelines, const InsituConfig& cfg, std::filesystem::path output_dir,
-                           std::filesystem::path helper_dir, std::function<void(const std::string&)> warn,
-                           std::function<void(const std::string&)> detail)
+                           std::filesystem::path run_dir, std::filesystem::path helper_dir,
+                           std::function<void(const std::string&)> warn, std::function<void(const std::string&)> detail)
     : impl_(std::make_unique<Impl>()) {
   impl_->pipelines = std::move(pipelines);
   impl_->cfg = cfg;
   impl_->out = std::move(output_dir);
+  impl_->run_dir = std::move(run_dir);
   impl_->helper_dir = std::move(helper_dir);
   impl_->warn = std::move(warn);
   impl_->detail = std::move(detail);
@@ -144,6 +185,8 @@ CatalystSink::CatalystSink(std::vector<Pipeline> pipelines, const InsituConfig& 
 
 CatalystSink::~CatalystSink() {
   if (!impl_->initialised) return;
+  impl_->processor->RemoveAllPipelines();
+  for (auto& script : impl_->scripts) impl_->processor->AddPipeline(script);
   impl_->processor->Finalize();
   vtkOutputWindow::SetInstance(nullptr);
 }
@@ -160,6 +203,16 @@ void CatalystSink::begin(const StateView& s) {
   std::ostringstream dp;
   dp << s.dp;
   set_env("DEBRISFLOW_DP", dp.str());
+  set_env("DEBRISFLOW_WINDOW", pair_text(m.cfg.window));
+  std::ostringstream exaggeration;
+  exaggeration << m.cfg.vertical_exaggeration;
+  set_env("DEBRISFLOW_VERTICAL_EXAGGERATION", exaggeration.str());
+  set_env("DEBRISFLOW_EROSION_RANGE", pair_text(m.cfg.erosion_range));
+  set_env("DEBRISFLOW_LAMBDA_RANGE", pair_text(m.cfg.lambda_range));
+  set_env("DEBRISFLOW_RUN_DIR", std::filesystem::absolute(m.run_dir).string());
+  set_env("DEBRISFLOW_MOVIE", m.cfg.movie ? "1" : "0");
+  set_env("DEBRISFLOW_SUMMARY", m.cfg.summary ? "1" : "0");
+  set_env("DEBRISFLOW_GAUGE_DATA", m.cfg.gauge_data);
 
   m.capture = vtkSmartPointer<OutputCapture>::New();
   vtkOutputWindow::SetInstance(m.capture);
@@ -180,9 +233,10 @@ void CatalystSink::begin(const StateView& s) {
     const std::string text = m.capture->Stop();
     if (!prepared) throw InsituError("pipeline " + p.script.string() + " failed to load: " + python_error_summary(text));
     m.scripts.push_back(script);
-    m.processor->AddPipeline(script);
+    m.rendering.push_back(renders(p));
   }
   m.failures.assign(m.scripts.size(), 0);
+  m.active.assign(m.scripts.size(), true);
 }
 
 void CatalystSink::write(const StateView& s) {
@@ -195,10 +249,39 @@ void CatalystSink::write(const StateView& s) {
   ++impl_->calls;
 }
 
-void CatalystSink::end(const StateView&) {}
+void CatalystSink::end(const StateView& s) {
+  Impl& m = *impl_;
+  if (!m.initialised || m.calls == 0) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::filesystem::path bed = m.out / "bed_final.csv";
+  if (s.bed.dims[0] > 0) write_bed(s, bed);
+  if (m.cfg.movie || m.cfg.summary) {
+    const std::filesystem::path notes = m.out / "finish.txt";
+    std::error_code ec;
+    std::filesystem::remove(notes, ec);
+    m.capture->Start();
+    vtkPythonInterpreter::RunSimpleString("import debrisflow_finish\ndebrisflow_finish.main()\n");
+    const std::string text = m.capture->Stop();
+    std::ifstream in(notes);
+    std::string line;
+    bool any = false;
+    while (std::getline(in, line))
+      if (!line.empty()) {
+        m.end_notes.push_back(line);
+        any = true;
+      }
+    if (!any) {
+      m.end_notes.push_back("warning: the movies and the summary figure failed: " + python_error_summary(text));
+      if (m.detail) m.detail("debrisflow_finish output:\n" + text);
+    }
+  }
+  m.end_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 double CatalystSink::seconds() const { return impl_->seconds; }
 std::size_t CatalystSink::calls() const { return impl_->calls; }
+double CatalystSink::end_seconds() const { return impl_->end_seconds; }
+std::vector<std::string> CatalystSink::end_notes() const { return impl_->end_notes; }
 
 Pipeline resolve_pipeline(const std::string& name_or_path, const std::filesystem::path& shipped_dir,
                           const std::filesystem::path& base) {
@@ -227,8 +310,9 @@ bool renders(const Pipeline& p) {
   std::stringstream text;
   text << in.rdbuf();
   const std::string s = text.str();
-  return s.find("SaveScreenshot") != std::string::npos || s.find("CreateView") != std::string::npos ||
-         s.find("Render(") != std::string::npos;
+  for (const char* word : {"SaveScreenshot", "CreateView", "Render(", "SideView(", "write_png("})
+    if (s.find(word) != std::string::npos) return true;
+  return false;
 }
 
 }  // namespace df::catalyst

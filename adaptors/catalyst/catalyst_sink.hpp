@@ -35,19 +35,26 @@ class CatalystSink final : public OutputSink {
  public:
   // `warn` receives one-line messages (a pipeline that failed during the run);
   // `detail` the full Python output of a failure, for the log file.
+  // `run_dir` holds the solver's diagnostics.csv, which the end-of-run summary reads.
   CatalystSink(std::vector<Pipeline> pipelines, const InsituConfig& cfg, std::filesystem::path output_dir,
-               std::filesystem::path helper_dir, std::function<void(const std::string&)> warn,
-               std::function<void(const std::string&)> detail);
+               std::filesystem::path run_dir, std::filesystem::path helper_dir,
+               std::function<void(const std::string&)> warn, std::function<void(const std::string&)> detail);
   ~CatalystSink() override;
 
   std::string name() const override { return "catalyst"; }
   void begin(const StateView& state) override;
   void write(const StateView& state) override;
+  // Writes <insitu>/bed_final.csv, then (insitu.movie, insitu.summary) assembles each
+  // image series into a movie and draws summary.png (pipelines/debrisflow_finish.py).
+  // Nothing here stops the run: what failed is said in end_notes().
   void end(const StateView& state) override;
 
   // Wall time spent in write() (s), and calls made.
   double seconds() const;
   std::size_t calls() const;
+  // Wall time of end() (s), and its one-line notes (what it wrote, what it skipped and why).
+  double end_seconds() const;
+  std::vector<std::string> end_notes() const;
 
  private:
   struct Impl;
@@ -59,7 +66,8 @@ class CatalystSink final : public OutputSink {
 Pipeline resolve_pipeline(const std::string& name_or_path, const std::filesystem::path& shipped_dir,
                           const std::filesystem::path& base);
 
-// True if the script renders (creates a view or saves a screenshot).
+// True if the script renders: creates a view, saves a screenshot or uses the helpers'
+// SideView or write_png. Rendering pipelines run every insitu.render_every-th call.
 bool renders(const Pipeline& p);
 
 }  // namespace df::catalyst

@@ -419,6 +419,23 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src) {
       in.fail("output", "expected a folder name inside the run directory");
     ic.particle_extract_every = in.integer("particle_extract_every", 10, Range::between(1, 1000000));
     ic.start_xvfb = in.boolean("start_xvfb", true);
+    ic.window = in.pair("window", ic.window);
+    if (ic.window[0] < 0 || ic.window[1] < 0 || ic.window[0] + ic.window[1] <= 0)
+      in.fail("window", "expected [metres behind, metres ahead of the front], not negative, not both 0");
+    ic.vertical_exaggeration = in.real("vertical_exaggeration", ic.vertical_exaggeration, Range::between(1, 100));
+    ic.render_every = in.integer("render_every", 1, Range::between(1, 1000000));
+    if (auto ranges = in.optional_map("ranges")) {
+      for (auto [key, range] : {std::pair{"erosion_depth", &ic.erosion_range}, std::pair{"lambda", &ic.lambda_range}}) {
+        *range = ranges->pair(key, *range);
+        if (!((*range)[0] < (*range)[1])) ranges->fail(key, "expected [low, high] with low < high");
+      }
+      ranges->finish();
+    }
+    ic.movie = in.boolean("movie", true);
+    ic.summary = in.boolean("summary", true);
+    ic.gauge_data = in.text("gauge_data", std::string());
+    if (!ic.gauge_data.empty() && std::filesystem::path(ic.gauge_data).is_relative() && !c.source.empty())
+      ic.gauge_data = (std::filesystem::path(c.source).parent_path() / ic.gauge_data).lexically_normal().string();
     in.finish();
   }
 

@@ -1,5 +1,7 @@
 # A short 2-D run with all four shipped pipelines (tests/insitu/): a debris surge over a
-# wet bed strip, 0.3 s, the pipelines every 0.1 s (as the solver's CSV), 640 x 240 images.
+# wet bed strip, 0.3 s, the pipelines every 0.1 s (as the solver's CSV), 640 x 240 images;
+# the side views' window 1.5 m behind to 0.5 m ahead of the front, heights x 1.5
+# (tests/insitu/check_images.py relies on these).
 name: insitu_2d
 dimension: 2
 dp: 0.02
@@ -33,6 +35,9 @@ insitu:
   every: 0.1
   image_size: [640, 240]
   particle_extract_every: 2
+  window: [1.5, 0.5]
+  vertical_exaggeration: 1.5
+  ranges: {erosion_depth: [-0.05, 0.12], lambda: [0, 1]}
 geometry:
   - box: {min: [-0.1, -0.06], max: [4.5, 0]}
     kind: boundary

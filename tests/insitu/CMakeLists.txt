@@ -17,5 +17,12 @@ add_test(NAME insitu.broken_later
   COMMAND ${CMAKE_COMMAND} -DBIN=${bin} -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
           -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/../cases/broken_later.py -DOUT=${CMAKE_CURRENT_BINARY_DIR}/later
           -P ${CMAKE_CURRENT_SOURCE_DIR}/broken_later.cmake)
+# Looks at the pictures of that run: the window shows the debris where the solver says
+# the front is and background ahead of it, the legend has its title, the overview its
+# frame (check_images.py).
+add_test(NAME insitu.images_show_the_front
+  COMMAND ${DEBRISFLOW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_images.py ${CMAKE_CURRENT_BINARY_DIR}/all)
+set_tests_properties(insitu.all_pipelines PROPERTIES FIXTURES_SETUP insitu_run)
+set_tests_properties(insitu.images_show_the_front PROPERTIES FIXTURES_REQUIRED insitu_run LABELS insitu TIMEOUT 120)
 set_tests_properties(insitu.all_pipelines insitu.missing_script insitu.broken_at_load insitu.broken_later
   PROPERTIES LABELS insitu TIMEOUT 600 PROCESSORS 2)

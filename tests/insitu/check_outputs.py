@@ -1,10 +1,13 @@
 """Checks what the in-situ pipelines wrote for tests/cases/insitu_2d.yaml:
-the images (count, size, real content) and the extracts (they parse and agree with the
-solver's own diagnostics.csv; the front within one particle spacing at every output)."""
+the images (count, size, real content), the extracts (they parse and agree with the
+solver's own diagnostics.csv; the front within one particle spacing at every output) and
+what the end of the run adds: summary.png, and a movie per image series when ffmpeg is
+installed. (tests/insitu/check_images.py looks at what the images show.)"""
 import csv
 import glob
 import math
 import os
+import shutil
 import sys
 
 from PIL import Image
@@ -24,7 +27,9 @@ def check(ok, what):
 solver = list(csv.DictReader(open(os.path.join(run, "diagnostics.csv"))))
 check(len(solver) == 4, "expected 4 output times (t = 0, 0.1, 0.2, 0.3), got %d" % len(solver))
 
-for prefix in ["erosion_depth", "erosion_profile", "pore_pressure_side", "yielded_phase"]:
+# a 2-D case has no erosion map (its bed is one cell wide): the profile says it all
+check(not glob.glob(os.path.join(insitu, "erosion_depth_*.png")), "erosion_depth map images in a 2-D case")
+for prefix in ["erosion_profile", "pore_pressure_side", "yielded_phase"]:
     images = sorted(glob.glob(os.path.join(insitu, prefix + "_*.png")))
     check(len(images) == len(solver), "%s: %d images for %d output times" % (prefix, len(images), len(solver)))
     for path in images:
@@ -55,6 +60,16 @@ print("extract: %d rows agree with the solver's CSV (%d columns)" % (len(extract
 
 vtps = glob.glob(os.path.join(insitu, "particles_*.vtp"))
 check(len(vtps) == 2, "expected particle extracts at calls 1 and 3, got %d" % len(vtps))
+
+summary = os.path.join(insitu, "summary.png")
+check(os.path.exists(summary) and Image.open(summary).size[0] >= 800, "no summary.png of at least 800 px width")
+if shutil.which("ffmpeg"):
+    for prefix in ["erosion_profile", "pore_pressure_side", "yielded_phase"]:
+        movie = os.path.join(insitu, prefix + ".mp4")
+        check(os.path.exists(movie) and os.path.getsize(movie) > 1000, "no movie %s" % movie)
+    print("summary.png and 3 movies")
+else:
+    print("summary.png; no ffmpeg, so no movies are expected")
 
 if failures:
     print("\n".join("FAIL: " + f for f in failures))
