@@ -79,10 +79,17 @@ geometry:
   - box: {min: [6.0, -1.0, 0.0], max: [53.0, 1.0, 0.12]}   # 47 m of bed, 12 cm thick
     kind: sediment
     material: bed
-# maps and extracts during the run (pipelines/): erosion depth, pore-pressure ratio,
-# phases, and the CSV and particle extracts
+# maps and extracts during the run (pipelines/, docs/insitu.md): erosion depth,
+# pore-pressure ratio, phases, and the CSV and particle extracts; at the end a movie per
+# map and the summary figure
 insitu:
   pipelines: [erosion_depth, pore_pressure_ratio, yielded_phase, extracts]
-  every: 0.25
+  every: 0.1                             # the extracts every 0.1 s
+  render_every: 2                        # the maps every 0.2 s
   image_size: [1280, 400]
-  particle_extract_every: 8
+  particle_extract_every: 10
+  window: [20, 5]                        # side views: 20 m behind to 5 m ahead of the front
+  vertical_exaggeration: 4
+  # the bed is 0.12 m thick; lambda is 0.95 in the debris (its yield) and up to 0.98 in the bed
+  ranges: {erosion_depth: [-0.12, 0.12], lambda: [0.9, 1.0]}
+  gauge_data: ../tests/data/usgs_flume_SGM_rough_x{x}m.csv

@@ -275,17 +275,23 @@ def style_bar(bar, title, position=(0.64, 0.04), length=0.33):
     bar.BackgroundPadding = 3
 
 
-def color_legend(display, view, array, title, cmap="Viridis (matplotlib)", vrange=None, position=(0.62, 0.78)):
-    """Colours `display` by a point array with a fixed range (when given) and a legend."""
+def color_legend(display, view, array, title, cmap="Viridis (matplotlib)", vrange=None, position=(0.64, 0.80),
+                 below=None):
+    """Colours `display` by a point array with a fixed range (when given) and a legend;
+    values below the range drawn in `below` (an RGB colour; default: the lowest colour;
+    say which in the title: ParaView's legend has no swatch for it)."""
     ColorBy(display, ("POINTS", array))
     lut = GetColorTransferFunction(array)
     lut.ApplyPreset(cmap, True)
     if vrange is not None:
         lut.AutomaticRescaleRangeMode = "Never"
         lut.RescaleTransferFunction(vrange[0], vrange[1])
+    if below is not None:
+        lut.UseBelowRangeColor = 1
+        lut.BelowRangeColor = below
     display.SetScalarBarVisibility(view, True)
     bar = GetScalarBar(lut, view)
-    style_bar(bar, title, position)
+    style_bar(bar, title, position, 0.30)
     bar.AutomaticLabelFormat = 0
     bar.LabelFormat = "%-#.2g"
     bar.RangeLabelFormat = "%-#.2g"

@@ -1,6 +1,6 @@
 # script-version: 2.0
 """Particles coloured by the pore-pressure ratio lambda = p_pw / p_tot, over the fixed
-range insitu.ranges.lambda (walls grey): a side view that follows the front (as
+range insitu.ranges.lambda (below it pink, walls grey): a side view that follows the front (as
 yielded_phase.py) and, in 3-D, a top view of the same window.
 Writes <insitu>/pore_pressure_side_<step>.png (and _top_ in 3-D) every
 insitu.render_every calls (the adaptor calls rendering pipelines only then)."""
@@ -15,12 +15,13 @@ material = df.states(particles, 1, 3, "material")
 side = None
 top = None
 
+BELOW = [0.85, 0.55, 0.75]  # pink: below the case's range (a drained bed: 0)
+TITLE = "pore-pressure ratio p_pw / p_tot (-), pink below %g" % df.lambda_range()[0]
 options = catalyst.Options()
 
 
 def _colour(display, view, exaggerate):
-    df.color_legend(display, view, "lambda", "pore-pressure ratio p_pw / p_tot (-)",
-                    "Blue Orange (divergent)", df.lambda_range())
+    df.color_legend(display, view, "lambda", TITLE, "Viridis (matplotlib)", df.lambda_range(), below=BELOW)
     walls = Show(df.boxes(df.section(df.states(particles, 0, 0, "walls")), "walls"), view)
     df.flat(walls)
     walls.ColorArrayName = ["POINTS", ""]
@@ -34,8 +35,7 @@ def _top_view():
     df.white_background(view, df.image_size())
     shown = Show(material, view)
     shown.SetRepresentationType("Points")
-    df.color_legend(shown, view, "lambda", "pore-pressure ratio lambda (-)", "Blue Orange (divergent)",
-                    df.lambda_range())
+    df.color_legend(shown, view, "lambda", TITLE, "Viridis (matplotlib)", df.lambda_range(), below=BELOW)
     return view, shown, df.text_label(view)
 
 

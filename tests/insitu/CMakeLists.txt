@@ -22,6 +22,11 @@ add_test(NAME insitu.broken_later
 # frame (check_images.py).
 add_test(NAME insitu.images_show_the_front
   COMMAND ${DEBRISFLOW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_images.py ${CMAKE_CURRENT_BINARY_DIR}/all)
+# The end-of-run step without ffmpeg and with an unreadable diagnostics.csv: a note, a
+# warning, nothing raised, nothing lost (check_finish.py; plain Python, seconds).
+add_test(NAME insitu.finish_fails_softly
+  COMMAND ${DEBRISFLOW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_finish.py ${PROJECT_SOURCE_DIR}/pipelines)
+set_tests_properties(insitu.finish_fails_softly PROPERTIES LABELS insitu TIMEOUT 60)
 set_tests_properties(insitu.all_pipelines PROPERTIES FIXTURES_SETUP insitu_run)
 set_tests_properties(insitu.images_show_the_front PROPERTIES FIXTURES_REQUIRED insitu_run LABELS insitu TIMEOUT 120)
 set_tests_properties(insitu.all_pipelines insitu.missing_script insitu.broken_at_load insitu.broken_later
