@@ -13,7 +13,10 @@ build/release/app/debrisflow run cases/usgs_entrainment_wet.yaml --out "$out" --
 cat <<EOT
 
 The run is in $out:
-  images (in situ)   $out/insitu/*.png   erosion depth, erosion profile, pore-pressure ratio, phases
+  images (in situ)   $out/insitu/*.png   phases and pore-pressure ratio in a window that follows
+                     the front, erosion depth along the bed (every 0.2 s)
+  movies (in situ)   $out/insitu/*.mp4   one per map (when ffmpeg is installed)
+  summary            $out/insitu/summary.png   front, gauges against the USGS data, erosion profile
   extracts (in situ) $out/insitu/diagnostics.csv and $out/insitu/particles_*.vtp
   diagnostics        $out/diagnostics.csv   front, entrained volume, eroded length, gauges
   particles          $out/particles.pvd     (open in ParaView)
