@@ -110,6 +110,7 @@ InsituRun start_insitu(const InsituPlan& plan, const InsituConfig& insitu, const
   }
   args.cfg = insitu;
   args.output_dir = run_dir / insitu.output;
+  args.run_dir = run_dir;
   args.helper_dir = DEBRISFLOW_PIPELINES_DIR;
   args.warn = std::move(warn);
   args.detail = std::move(detail);
@@ -117,6 +118,8 @@ InsituRun start_insitu(const InsituPlan& plan, const InsituConfig& insitu, const
   catalyst::InsituSink* raw = sink.get();
   run.seconds = [raw] { return raw->seconds(); };
   run.calls = [raw] { return raw->calls(); };
+  run.end_seconds = [raw] { return raw->end_seconds(); };
+  run.end_notes = [raw] { return raw->end_notes(); };
   run.sink = std::move(sink);
 #else
   (void)display;

@@ -9,7 +9,8 @@ target_link_libraries(debrisflow_insitu_scripts PUBLIC debrisflow_core PRIVATE d
 
 find_package(Python3 3.11 REQUIRED COMPONENTS Development)  # ParaView's own interpreter
 
-add_library(debrisflow_catalyst MODULE catalyst_sink.cpp output_capture.cpp module_entry.cpp ../vtk/polydata.cpp)
+add_library(debrisflow_catalyst MODULE catalyst_sink.cpp output_capture.cpp module_entry.cpp pipeline_script.cpp
+  ../vtk/polydata.cpp)
 target_include_directories(debrisflow_catalyst PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(debrisflow_catalyst
   PRIVATE debrisflow_core ParaView::Catalyst ParaView::PythonCatalyst VTK::CommonDataModel VTK::Python

@@ -3,5 +3,5 @@
 
 extern "C" __attribute__((visibility("default"))) df::catalyst::InsituSink* debrisflow_make_catalyst_sink(
     const df::catalyst::SinkArgs& a) {
-  return new df::catalyst::CatalystSink(a.pipelines, a.cfg, a.output_dir, a.helper_dir, a.warn, a.detail);
+  return new df::catalyst::CatalystSink(a.pipelines, a.cfg, a.output_dir, a.run_dir, a.helper_dir, a.warn, a.detail);
 }
