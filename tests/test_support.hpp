@@ -4,6 +4,7 @@
 #include "config/case_reader.hpp"
 
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -15,6 +16,15 @@ inline std::string case_path(const std::string& rel) { return std::string(DEBRIS
 
 inline CaseConfig load_case(const std::string& path, const std::vector<std::string>& overrides = {}) {
   return read_case_file(path, overrides);
+}
+
+// A geometry entry holding `shape` (a BoxShape, TankShape, ... filled in by the test).
+template <class S>
+PrimitiveConfig entry(const S& shape, const std::string& where = "geometry[0]") {
+  PrimitiveConfig p;
+  p.where = where;
+  p.shape = std::make_shared<S>(shape);
+  return p;
 }
 
 // The message of the CaseError that reading `text` throws, or "" if it reads fine.

@@ -14,13 +14,7 @@
 namespace df {
 namespace {
 
-template <class S>
-PrimitiveConfig entry(const S& shape) {
-  PrimitiveConfig p;
-  p.where = "geometry[0]";
-  p.shape = std::make_shared<S>(shape);
-  return p;
-}
+using test::entry;
 
 PrimitiveConfig box2(Vec3 lo, Vec3 hi) {
   BoxShape b;

@@ -10,6 +10,8 @@
 #include "shapes/channel.hpp"
 #include "shapes/polygon.hpp"
 
+#include "test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -60,13 +62,7 @@ TEST(RunEstimate, CountsEveryShapeOfEveryShippedCaseExactly) {
     EXPECT_GT(shapes_seen[key], 0) << "no shipped case has a " << key;
 }
 
-template <class S>
-PrimitiveConfig entry(const S& shape) {
-  PrimitiveConfig p;
-  p.where = "geometry[0]";
-  p.shape = std::make_shared<S>(shape);
-  return p;
-}
+using test::entry;
 
 TEST(RunEstimate, ChannelsWithAndWithoutEndWalls) {
   ChannelShape c;
