@@ -95,7 +95,8 @@ RunCase read_run_case_file(const std::string& path, const std::vector<std::strin
   return read(read_document_file(path), path, overrides);
 }
 
-RunCase read_run_case_text(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+RunCase read_run_case_text(const std::string& text, const std::string& source,
+                           const std::vector<std::string>& overrides) {
   return read(text, source, overrides);
 }
 

@@ -39,6 +39,7 @@ struct RunCase {
 // Reads and validates a case file or text (as read_case_file / read_case_text), with the
 // application's sections. Throws CaseError.
 RunCase read_run_case_file(const std::string& path, const std::vector<std::string>& overrides);
-RunCase read_run_case_text(const std::string& text, const std::string& source, const std::vector<std::string>& overrides);
+RunCase read_run_case_text(const std::string& text, const std::string& source,
+                           const std::vector<std::string>& overrides);
 
 }  // namespace df::app

@@ -18,14 +18,14 @@ enum class Command { Help, Version, Run };
 
 struct RunOptions {
   std::string case_file;
-  std::optional<std::string> restart;   // --restart RUN_DIR: resume from its newest valid checkpoint
+  std::optional<std::string> restart;  // --restart RUN_DIR: resume from its newest valid checkpoint
   std::optional<std::string> out_dir;  // default runs/<case name>
-  int threads = 0;                      // 0 = OpenMP's default
-  std::vector<std::string> overrides;   // --set key=value
+  int threads = 0;                     // 0 = OpenMP's default
+  std::vector<std::string> overrides;  // --set key=value
   std::vector<std::string> catalyst_scripts;
   bool force = false;
   bool quiet = false;
-  std::optional<double> max_memory;     // --max-memory: bytes the run may use (else MemAvailable)
+  std::optional<double> max_memory;  // --max-memory: bytes the run may use (else MemAvailable)
 };
 
 struct Invocation {

@@ -26,9 +26,9 @@ InsituPlan plan_insitu(const CaseConfig& cfg, const InsituConfig& insitu, const 
       throw std::runtime_error(e.what());
     }
   }
-  plan.trigger = insitu.every_steps > 0 ? Trigger::every_steps(insitu.every_steps)
-                                            : Trigger::every_time(insitu.every > 0 ? insitu.every
-                                                                                       : cfg.time.output_interval);
+  plan.trigger = insitu.every_steps > 0
+                     ? Trigger::every_steps(insitu.every_steps)
+                     : Trigger::every_time(insitu.every > 0 ? insitu.every : cfg.time.output_interval);
   return plan;
 #else
   throw std::runtime_error("in-situ pipelines requested (" + names.front() +
@@ -87,7 +87,8 @@ catalyst::MakeSink load_catalyst_module() {
     if (!make) why = c.string() + " has no " + catalyst::kMakeSinkSymbol;
     break;
   }
-  if (!make) throw std::runtime_error(std::string("cannot load the Catalyst adaptor ") + catalyst::kModuleName + ": " + why);
+  if (!make)
+    throw std::runtime_error(std::string("cannot load the Catalyst adaptor ") + catalyst::kModuleName + ": " + why);
   return make;
 }
 

@@ -2,8 +2,8 @@
 // need. The only place the command knows whether Catalyst was built in.
 #pragma once
 
-#include "cli.hpp"
 #include "catalyst/insitu_config.hpp"
+#include "cli.hpp"
 #include "config/case_config.hpp"
 #include "run/driver.hpp"
 #include "virtual_display.hpp"

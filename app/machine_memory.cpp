@@ -44,9 +44,9 @@ std::string describe(const RunEstimate& e) {
   std::ostringstream s;
   s << "estimate: " << count_text(e.particles()) << " particles (" << count_text(e.boundary) << " boundary, "
     << count_text(e.fluid) << " fluid, " << count_text(e.sediment) << " sediment), " << count_text(e.list_entries)
-    << " neighbour-list entries; peak memory about " << format_bytes(resident_memory() + e.peak_bytes())
-    << " (fields " << format_bytes(e.fields) << ", lists " << format_bytes(e.lists) << ", set-up "
-    << format_bytes(e.setup) << ", output " << format_bytes(e.output);
+    << " neighbour-list entries; peak memory about " << format_bytes(resident_memory() + e.peak_bytes()) << " (fields "
+    << format_bytes(e.fields) << ", lists " << format_bytes(e.lists) << ", set-up " << format_bytes(e.setup)
+    << ", output " << format_bytes(e.output);
   if (e.insitu > 0) s << ", in situ " << format_bytes(e.insitu);
   s << ", the program " << format_bytes(resident_memory()) << ")";
   return s.str();
@@ -63,8 +63,9 @@ void check_memory(const CaseConfig& cfg, const RunEstimate& e, std::optional<dou
   const double need = e.peak_bytes();
   if (max_memory) {
     if (rss + need > *max_memory)
-      throw CaseError(head.str() + " and about " + format_bytes(rss + need) + " of memory at peak, more than --max-memory " +
-                      format_bytes(*max_memory) + "; use a larger dp or raise --max-memory");
+      throw CaseError(head.str() + " and about " + format_bytes(rss + need) +
+                      " of memory at peak, more than --max-memory " + format_bytes(*max_memory) +
+                      "; use a larger dp or raise --max-memory");
     return;
   }
   const std::optional<double> avail = available_memory();

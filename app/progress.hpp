@@ -21,7 +21,7 @@ class Progress final : public StepObserver {
 
   double wall_seconds() const;
 
-  static constexpr double kLongRun = 100000;           // steps
+  static constexpr double kLongRun = 100000;  // steps
   static constexpr std::uint64_t kEstimateSteps = 100;
 
  private:

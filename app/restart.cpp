@@ -9,7 +9,8 @@ namespace df::app {
 checkpoint::CaseSource read_run_case(const std::filesystem::path& dir) {
   checkpoint::CaseSource s;
   std::ifstream in(dir / "case.yaml");
-  if (!in) throw std::runtime_error((dir / "case.yaml").string() + ": missing (is " + dir.string() + " a run directory?)");
+  if (!in)
+    throw std::runtime_error((dir / "case.yaml").string() + ": missing (is " + dir.string() + " a run directory?)");
   std::stringstream text;
   text << in.rdbuf();
   s.text = text.str();

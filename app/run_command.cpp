@@ -2,7 +2,6 @@
 
 #include "app_settings.hpp"
 #include "checkpoint/checkpoint_sink.hpp"
-#include "yaml/case_error.hpp"
 #include "config/case_reader.hpp"
 #include "core/parallel.hpp"
 #include "csv/diagnostics_csv.hpp"
@@ -11,12 +10,13 @@
 #include "progress.hpp"
 #include "restart.hpp"
 #include "run/driver.hpp"
+#include "run/solver.hpp"
 #include "run_directory.hpp"
 #include "run_log.hpp"
 #include "run_stats.hpp"
 #include "signals.hpp"
-#include "run/solver.hpp"
 #include "vtk/vtp_series_writer.hpp"
+#include "yaml/case_error.hpp"
 
 #include <csignal>
 #include <filesystem>
@@ -150,8 +150,8 @@ int run_case(const RunOptions& opt) {
       pvd = w->index_path();
       driver.add_sink(std::move(w), every);
     }
-    const Trigger diagnostics_every = Trigger::every_time(cfg.diagnostics.interval > 0 ? cfg.diagnostics.interval
-                                                                                      : cfg.time.output_interval);
+    const Trigger diagnostics_every =
+        Trigger::every_time(cfg.diagnostics.interval > 0 ? cfg.diagnostics.interval : cfg.time.output_interval);
     if (settings.output.diagnostics)
       driver.add_sink(std::make_unique<csv::DiagnosticsCsv>(dir / "diagnostics.csv", st.resume_time),
                       diagnostics_every);
@@ -168,8 +168,9 @@ int run_case(const RunOptions& opt) {
     Trigger ckpt_every;
     ckpt_every.steps = settings.checkpoint.every_steps;
     ckpt_every.wall_seconds = settings.checkpoint.every_seconds;
-    auto ckpt = std::make_unique<checkpoint::CheckpointSink>(dir / "checkpoints", st.source, settings.checkpoint.keep,
-                                                             [&](const std::string& f) { log.file_only("checkpoint " + f); });
+    auto ckpt =
+        std::make_unique<checkpoint::CheckpointSink>(dir / "checkpoints", st.source, settings.checkpoint.keep,
+                                                     [&](const std::string& f) { log.file_only("checkpoint " + f); });
     const checkpoint::CheckpointSink* checkpoints = ckpt.get();
     driver.add_sink(std::move(ckpt), ckpt_every, true);
 
@@ -204,8 +205,8 @@ int run_case(const RunOptions& opt) {
       return 128 + sig;
     }
     log.line("done: t = " + fmt(solver.time()) + " s, " + fmt(steps, 10) + " steps, " + fmt(n, 10) +
-             " particles, wall " + fmt(wall) + " s, " + fmt(n * steps / std::max(wall, 1e-9)) +
-             " particle-steps/s, " + std::to_string(solver.removed_count()) + " particles left the domain");
+             " particles, wall " + fmt(wall) + " s, " + fmt(n * steps / std::max(wall, 1e-9)) + " particle-steps/s, " +
+             std::to_string(solver.removed_count()) + " particles left the domain");
     for (const auto& line : stats.summary()) log.line("  " + line);
     log.line("  peak memory " + fmt(peak_resident_memory() / 1048576.0, 5) + " MiB (estimated " +
              fmt((st.estimate.peak_bytes() + st.start_rss) / 1048576.0, 5) + " MiB)");

@@ -4,8 +4,8 @@
 // rasteriser, as it would with an OSMesa build.
 #pragma once
 
-#include <string>
 #include <sys/types.h>
+#include <string>
 
 namespace df::app {
 

@@ -4,9 +4,9 @@
 // microseconds per particle-step, peak memory and bytes per particle. No output is
 // written; the set-up is not timed.
 #include "app_settings.hpp"
-#include "yaml/case_error.hpp"
 #include "core/parallel.hpp"
 #include "run/solver.hpp"
+#include "yaml/case_error.hpp"
 
 #include <sys/resource.h>
 
@@ -24,10 +24,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
-    if (a == "--threads" && k + 1 < argc) threads = std::stoi(argv[++k]);
-    else if (a == "--steps" && k + 1 < argc) steps = std::stol(argv[++k]);
-    else if (a == "--set" && k + 1 < argc) overrides.emplace_back(argv[++k]);
-    else if (file.empty()) file = a;
+    if (a == "--threads" && k + 1 < argc)
+      threads = std::stoi(argv[++k]);
+    else if (a == "--steps" && k + 1 < argc)
+      steps = std::stol(argv[++k]);
+    else if (a == "--set" && k + 1 < argc)
+      overrides.emplace_back(argv[++k]);
+    else if (file.empty())
+      file = a;
     else {
       std::cerr << "usage: debrisflow-bench CASE [--threads N] [--steps S] [--set key=value ...]\n";
       return 2;
@@ -50,10 +54,11 @@ int main(int argc, char** argv) {
     const double peak = static_cast<double>(ru.ru_maxrss) * 1024.0;
     const double n = static_cast<double>(solver->particle_count());
     const double ps = n * static_cast<double>(steps) / wall;
-    std::printf("%-20s %dD dp=%-8g threads=%d particles=%-8.0f steps=%-5ld wall=%7.2fs  %6.3f Mparticle-steps/s  "
-                "%7.3f us/particle-step  peak=%7.1f MiB  %5.0f B/particle\n",
-                cfg.name.c_str(), cfg.dimension, cfg.dp, df::max_threads(), n, steps, wall, ps / 1e6, 1e6 / ps,
-                peak / (1024.0 * 1024.0), peak / n);
+    std::printf(
+        "%-20s %dD dp=%-8g threads=%d particles=%-8.0f steps=%-5ld wall=%7.2fs  %6.3f Mparticle-steps/s  "
+        "%7.3f us/particle-step  peak=%7.1f MiB  %5.0f B/particle\n",
+        cfg.name.c_str(), cfg.dimension, cfg.dp, df::max_threads(), n, steps, wall, ps / 1e6, 1e6 / ps,
+        peak / (1024.0 * 1024.0), peak / n);
   } catch (const df::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

@@ -1,6 +1,5 @@
 #include "simulation.hpp"
 
-#include "yaml/case_error.hpp"
 #include "core/neighbour_list_impl.hpp"
 #include "core/parallel.hpp"
 #include "physics/force_pass.hpp"
@@ -10,6 +9,7 @@
 #include "physics/rheology_pass.hpp"
 #include "state/guard.hpp"
 #include "state/output_view.hpp"
+#include "yaml/case_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,9 +79,9 @@ void Simulation<D>::step() {
     advance_symplectic();
   else
     advance_verlet();
-  if (cfg_.phase_change.enabled) change_phase();  // static <-> mobile sediment (3.1)
-  const bool removed = remove_escaped();          // particles that left the domain
-  update_pressure();                              // Tait (1.4) for the new densities
+  if (cfg_.phase_change.enabled) change_phase();            // static <-> mobile sediment (3.1)
+  const bool removed = remove_escaped();                    // particles that left the domain
+  update_pressure();                                        // Tait (1.4) for the new densities
   if (removed || nlist_.stale(P_.x)) rebuild_neighbours();  // Verlet lists, cell sort
   counters_.time += info_.dt;
   ++counters_.steps;
@@ -111,7 +111,7 @@ void Simulation<D>::evaluate_rates() {
       P_.v_wall[i] = moves(P_.phase[i]) || !P_.active[i] ? Vec<D>::Zero() : wall_velocity(i, P_, nlist_, kernel_);
     });
   if (viscoplastic_) compute_rheology();  // grad u, D (3.3), mu_eff (3.2), tau_y (3.4)-(3.9)
-  compute_forces();                 // drho/dt (1.1) + diffusion, du/dt (1.2)
+  compute_forces();                       // drho/dt (1.1) + diffusion, du/dt (1.2)
 }
 
 // Verlet (the paper's scheme): one evaluation of the rates per step.
@@ -130,7 +130,7 @@ void Simulation<D>::advance_symplectic() {
   symplectic_predict(dt);       // to t^{n+1/2}
   update_pressure();
   evaluate_rates();
-  symplectic_correct(dt);       // to t^{n+1}
+  symplectic_correct(dt);  // to t^{n+1}
 }
 
 template <int D>
@@ -158,8 +158,7 @@ void Simulation<D>::compute_rheology() {
 // Continuity with density diffusion, and the momentum equation (physics/force_pass.hpp).
 template <int D>
 void Simulation<D>::compute_forces() {
-  force_pass(P_, nlist_, kernel_, materials_, {&cfg_.numerics, viscoplastic_, eta2_}, gravity_,
-             grid_.domain());
+  force_pass(P_, nlist_, kernel_, materials_, {&cfg_.numerics, viscoplastic_, eta2_}, gravity_, grid_.domain());
 }
 
 // Variable time step (2.5): dt = Co min(min_i sqrt(h/|f_i|), h/(c_s0 + max signal), h^2/nu_max)
@@ -167,12 +166,14 @@ template <int D>
 Real Simulation<D>::time_step() {
   const Real h = kernel_.h();
   const std::size_t n = P_.size();
-  const Real a_max = reduce_max<Real>(n, 0.0, [&](std::size_t i) { return moves(P_.phase[i]) ? P_.acc[i].norm() : 0.0; });
+  const Real a_max =
+      reduce_max<Real>(n, 0.0, [&](std::size_t i) { return moves(P_.phase[i]) ? P_.acc[i].norm() : 0.0; });
   const Real s_max = reduce_max<Real>(n, 0.0, [&](std::size_t i) { return P_.signal[i]; });
   Real nu_max = 0;
   std::size_t capped = 0;
   if (viscoplastic_) {
-    nu_max = reduce_max<Real>(n, 0.0, [&](std::size_t i) { return moves(P_.phase[i]) ? P_.mu_eff[i] / P_.rho[i] : 0.0; });
+    nu_max =
+        reduce_max<Real>(n, 0.0, [&](std::size_t i) { return moves(P_.phase[i]) ? P_.mu_eff[i] / P_.rho[i] : 0.0; });
     capped = reduce_sum<std::size_t>(n, 0, [&](std::size_t i) {
       const Real cap = materials_[P_.material[i]].mu_max;
       return moves(P_.phase[i]) && cap > 0 && P_.mu_eff[i] >= cap ? std::size_t{1} : std::size_t{0};

@@ -10,9 +10,9 @@
 #include "core/particles.hpp"
 #include "diagnostics/bed_grid.hpp"
 #include "physics/material.hpp"
+#include "run/solver.hpp"
 #include "setup/initial_state.hpp"
 #include "state/checkpoint_state.hpp"
-#include "run/solver.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -37,7 +37,7 @@ class Simulation final : public Solver {
   int dimension() const override { return D; }
   Real smoothing_length() const override { return kernel_.h(); }
   std::vector<std::string> setup_notes() const override { return notes_; }
-  StateView view() const override;  // state/output_view.hpp
+  StateView view() const override;          // state/output_view.hpp
   SolverState save_state() const override;  // state/checkpoint_state.hpp
   void restore_state(const SolverState& state) override;
   std::string guard_violation() const override;  // state/guard.hpp
@@ -67,28 +67,28 @@ class Simulation final : public Solver {
   void verlet_update(Real dt);
   void symplectic_predict(Real dt);
   void symplectic_correct(Real dt);
-  void change_phase();      // section 3.1
-  bool remove_escaped();     // true if any particle was removed
-  bool release_gates();      // removes gate particles whose time has come; true if any
-  void update_pressure();   // Tait (1.4)
+  void change_phase();     // section 3.1
+  bool remove_escaped();   // true if any particle was removed
+  bool release_gates();    // removes gate particles whose time has come; true if any
+  void update_pressure();  // Tait (1.4)
 
   CaseConfig cfg_;
   Particles<D> P_;
   std::vector<Material> materials_;
   WendlandC2<D> kernel_;
-  CellGrid<D> grid_;           // cells of support + skin, for building the lists
+  CellGrid<D> grid_;  // cells of support + skin, for building the lists
   NeighbourList<D> nlist_;
   BedGrid<D> bed_;
   Vec<D> gravity_;
   Real eta2_;
-  Real c_max_ = 0;          // largest sound speed
+  Real c_max_ = 0;  // largest sound speed
   Real expected_max_speed_ = 0;
   bool viscoplastic_ = false;   // some material is viscoplastic: viscous stress from mu_eff
   bool viscous_walls_ = false;  // physical viscosity: walls need their no-slip velocity
   std::vector<std::string> notes_;
 
   StepCounters counters_;
-  bool gates_ = false;        // some particle waits for its release
+  bool gates_ = false;  // some particle waits for its release
   StepInfo info_;
 
   std::vector<std::uint32_t> order_;

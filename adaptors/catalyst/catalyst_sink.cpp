@@ -82,7 +82,8 @@ void write_bed(const StateView& s, const std::filesystem::path& path) {
   out << '\n';
   for (int j = 0; j < b.dims[1]; ++j)
     for (int i = 0; i < b.dims[0]; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * static_cast<std::size_t>(b.dims[0]) + static_cast<std::size_t>(i);
+      const std::size_t k =
+          static_cast<std::size_t>(j) * static_cast<std::size_t>(b.dims[0]) + static_cast<std::size_t>(i);
       out << b.origin[0] + (i + 0.5) * b.cell << ',' << (s.dimension == 3 ? b.origin[1] + (j + 0.5) * b.cell : 0.0);
       for (const auto& f : b.fields) out << ',' << static_cast<const double*>(f.data)[k];
       out << '\n';
@@ -230,7 +231,8 @@ void CatalystSink::begin(const StateView& s) {
     m.capture->Start();
     const bool prepared = script->Initialize(p.script.c_str());
     const std::string text = m.capture->Stop();
-    if (!prepared) throw InsituError("pipeline " + p.script.string() + " failed to load: " + python_error_summary(text));
+    if (!prepared)
+      throw InsituError("pipeline " + p.script.string() + " failed to load: " + python_error_summary(text));
     m.scripts.push_back(script);
     m.rendering.push_back(renders(p));
   }

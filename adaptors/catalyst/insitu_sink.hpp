@@ -5,8 +5,8 @@
 // C symbol, kMakeSinkSymbol, of type MakeSink. No VTK or ParaView here.
 #pragma once
 
-#include "catalyst/pipeline_script.hpp"
 #include "catalyst/insitu_config.hpp"
+#include "catalyst/pipeline_script.hpp"
 #include "run/driver.hpp"
 
 #include <cstddef>
@@ -20,8 +20,8 @@ namespace df::catalyst {
 // An output sink that runs pipelines and counts what they cost.
 class InsituSink : public OutputSink {
  public:
-  virtual double seconds() const = 0;     // wall time spent in write() (s)
-  virtual std::size_t calls() const = 0;  // write() calls made
+  virtual double seconds() const = 0;      // wall time spent in write() (s)
+  virtual std::size_t calls() const = 0;   // write() calls made
   virtual double end_seconds() const = 0;  // wall time of end() (movies, summary)
   // end()'s one-line notes: what it wrote, what it skipped and why ("warning: ..." lines
   // for what failed)
@@ -32,10 +32,10 @@ struct SinkArgs {
   std::vector<Pipeline> pipelines;
   InsituConfig cfg;
   std::filesystem::path output_dir;
-  std::filesystem::path run_dir;                     // the solver's diagnostics.csv, for the summary
-  std::filesystem::path helper_dir;                  // pipelines' helper module
-  std::function<void(const std::string&)> warn;      // one-line messages during the run
-  std::function<void(const std::string&)> detail;    // full Python output, for the log file
+  std::filesystem::path run_dir;                   // the solver's diagnostics.csv, for the summary
+  std::filesystem::path helper_dir;                // pipelines' helper module
+  std::function<void(const std::string&)> warn;    // one-line messages during the run
+  std::function<void(const std::string&)> detail;  // full Python output, for the log file
 };
 
 // Returns a new sink (owned by the caller), or throws InsituError.

@@ -14,7 +14,7 @@ class OutputCapture : public vtkOutputWindow {
   static OutputCapture* New();
   vtkTypeMacro(OutputCapture, vtkOutputWindow)
 
-  void DisplayText(const char* text) override;
+      void DisplayText(const char* text) override;
 
   // Also captures what is written to file descriptor 2 meanwhile (Python prints its
   // tracebacks there directly).

@@ -17,8 +17,7 @@ Pipeline resolve_pipeline(const std::string& name_or_path, const std::filesystem
     if (fs::exists(rel, ec)) script = rel;
   }
   if (!fs::is_regular_file(script, ec)) {
-    if (bare)
-      throw InsituError("pipeline '" + name_or_path + "': no such shipped pipeline (" + script.string() + ")");
+    if (bare) throw InsituError("pipeline '" + name_or_path + "': no such shipped pipeline (" + script.string() + ")");
     throw InsituError("pipeline " + name_or_path + ": no such script");
   }
   Pipeline p;

@@ -60,7 +60,8 @@ class Reader {
   }
   std::vector<char> get_bytes(std::uint64_t n) {
     need(n);
-    std::vector<char> out(b_.begin() + static_cast<std::ptrdiff_t>(at_), b_.begin() + static_cast<std::ptrdiff_t>(at_ + n));
+    std::vector<char> out(b_.begin() + static_cast<std::ptrdiff_t>(at_),
+                          b_.begin() + static_cast<std::ptrdiff_t>(at_ + n));
     at_ += n;
     return out;
   }

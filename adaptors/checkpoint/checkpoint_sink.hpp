@@ -13,8 +13,7 @@ namespace df::checkpoint {
 
 class CheckpointSink final : public OutputSink {
  public:
-  CheckpointSink(std::filesystem::path dir, CaseSource source, int keep,
-                 std::function<void(const std::string&)> note);
+  CheckpointSink(std::filesystem::path dir, CaseSource source, int keep, std::function<void(const std::string&)> note);
   std::string name() const override { return "checkpoint"; }
   void write(const StateView& state) override;
 

@@ -1,9 +1,9 @@
 #include "csv/diagnostics_csv.hpp"
 
 #include <iomanip>
+#include <stdexcept>
 #include <string>
 #include <vector>
-#include <stdexcept>
 
 namespace df::csv {
 

@@ -21,23 +21,23 @@ namespace df {
 enum class Softening { WithDebris, Yielding };
 
 struct SedimentConfig {
-  Real saturation = 0;            // S in [0, 1]: scales the pore-water pressure (3.8)
-  Real saturated_density = 0;     // rho_sat; the bed's reference density is interpolated by S
-  Real water_density = 1000;      // rho_0,w of (3.8)
-  Real water_sound_speed = 0;     // C_s0,w of (3.8); 0 = the sediment's own sound speed
+  Real saturation = 0;         // S in [0, 1]: scales the pore-water pressure (3.8)
+  Real saturated_density = 0;  // rho_sat; the bed's reference density is interpolated by S
+  Real water_density = 1000;   // rho_0,w of (3.8)
+  Real water_sound_speed = 0;  // C_s0,w of (3.8); 0 = the sediment's own sound speed
   Real water_gamma = 7;
-  Real lambda_max = 0.9;          // clamp of the pore-pressure ratio, < 1
+  Real lambda_max = 0.9;  // clamp of the pore-pressure ratio, < 1
   Softening softening = Softening::WithDebris;
 };
 
 struct MaterialConfig {
   std::string name;
-  Real density = 0;       // reference density rho_0 (dry or debris density)
-  Real sound_speed = 0;   // C_s0; 0 = chosen from numerics.expected_max_speed
+  Real density = 0;      // reference density rho_0 (dry or debris density)
+  Real sound_speed = 0;  // C_s0; 0 = chosen from numerics.expected_max_speed
   Real gamma = 7;
-  Real nu = 0;            // kinematic viscosity (K = rho nu for HBP)
-  FlowLaw flow;           // rheology: newtonian or hbp (rheology/laws.hpp)
-  YieldLaw yield;         // yield: its criterion and parameters
+  Real nu = 0;                             // kinematic viscosity (K = rho nu for HBP)
+  FlowLaw flow;                            // rheology: newtonian or hbp (rheology/laws.hpp)
+  YieldLaw yield;                          // yield: its criterion and parameters
   std::optional<SedimentConfig> sediment;  // present for bed materials
 
   // rho_0 the EOS uses: for a bed, rho_b + S (rho_sat - rho_b).
@@ -85,25 +85,25 @@ struct NumericsConfig {
   Real cfl = 0.2;
   Real coefh = 1.0;
   ViscosityModel viscosity = ViscosityModel::Artificial;
-  Real alpha = 0.01;                 // Monaghan artificial viscosity
+  Real alpha = 0.01;  // Monaghan artificial viscosity
   ViscousOperator viscous_operator = ViscousOperator::Morris;
   DiffusionModel diffusion = DiffusionModel::Fourtakas;
   BoundaryModel boundary = BoundaryModel::Dynamic;
   Real delta = 0.1;
-  Real expected_max_speed = 0;       // 0 = sqrt(2 g H) of the initial fluid column
-  Real sound_speed_factor = 10;      // C_s0 = factor * expected_max_speed when a material gives none
+  Real expected_max_speed = 0;   // 0 = sqrt(2 g H) of the initial fluid column
+  Real sound_speed_factor = 10;  // C_s0 = factor * expected_max_speed when a material gives none
   Integrator integrator = Integrator::Verlet;
   int verlet_steps = 40;
-  Real neighbour_skin = 0.15;        // Verlet-list skin, as a fraction of the support 2h
-  Real dt_max = 0;                   // 0 = no upper bound on the time step
-  Real dt_fixed = 0;                 // > 0: this time step, whatever the stability limits say
+  Real neighbour_skin = 0.15;  // Verlet-list skin, as a fraction of the support 2h
+  Real dt_max = 0;             // 0 = no upper bound on the time step
+  Real dt_fixed = 0;           // > 0: this time step, whatever the stability limits say
 };
 
 // Stops a run that is blowing up, before it fills the disk with NaNs.
 struct GuardConfig {
   bool enabled = true;
-  Real density_band = 0.5;   // |rho / rho_0 - 1| must stay below this
-  Real speed_factor = 10;    // speeds must stay below this times the expected maximum speed
+  Real density_band = 0.5;  // |rho / rho_0 - 1| must stay below this
+  Real speed_factor = 10;   // speeds must stay below this times the expected maximum speed
 };
 
 struct PhaseChangeConfig {
@@ -124,12 +124,12 @@ struct TimeConfig {
 
 // Diagnostics evaluated at output time (solver/diagnostics), in bed-aligned coordinates.
 struct DiagnosticsConfig {
-  Real interval = 0;               // diagnostics.csv every this much simulated time; 0 = output_interval
-  int front_min_neighbours = 3;    // flowing neighbours a particle needs to count for the front
-  Real bed_cell = 0;               // erosion grid cell (m); 0 = 4 dp
-  std::vector<Real> gauges;        // x of the gauge sections (m)
-  Real gauge_width = 0;            // window along x (m); 0 = 4 dp
-  Real centre_half_width = 0;      // 3-D: window across the channel centre y = centre_y; 0 = 4 dp
+  Real interval = 0;             // diagnostics.csv every this much simulated time; 0 = output_interval
+  int front_min_neighbours = 3;  // flowing neighbours a particle needs to count for the front
+  Real bed_cell = 0;             // erosion grid cell (m); 0 = 4 dp
+  std::vector<Real> gauges;      // x of the gauge sections (m)
+  Real gauge_width = 0;          // window along x (m); 0 = 4 dp
+  Real centre_half_width = 0;    // 3-D: window across the channel centre y = centre_y; 0 = 4 dp
   Real centre_y = 0;
 };
 

@@ -29,8 +29,7 @@ Frame read_frame(YamlMap& prim, int dim) {
   return f;
 }
 
-PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const CaseConfig& c,
-                               const YamlSource& src) {
+PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const CaseConfig& c, const YamlSource& src) {
   const std::string path = "geometry[" + std::to_string(index) + "]";
   YamlMap prim(node, path, src);
   PrimitiveConfig p;
@@ -54,7 +53,8 @@ PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const 
 
   const bool walls = entry->role == ShapeRole::Wall;
   p.kind = prim.choice<ParticleKind>("kind", kKinds, walls ? std::optional(ParticleKind::Boundary) : std::nullopt);
-  if (walls && p.kind != ParticleKind::Boundary) prim.fail("kind", "a " + p.shape_key + " is made of boundary particles");
+  if (walls && p.kind != ParticleKind::Boundary)
+    prim.fail("kind", "a " + p.shape_key + " is made of boundary particles");
   p.shape = entry->read(shape, {dim});
   shape.finish();
 
@@ -108,13 +108,13 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
     nc.delta = d.real("delta", 0.1, Range::between(0, 1));
     d.finish();
   }
-  nc.boundary = n.choice<BoundaryModel>("boundary", {{"dynamic", BoundaryModel::Dynamic},
-                                                    {"extrapolated", BoundaryModel::Extrapolated}},
-                                        BoundaryModel::Dynamic);
+  nc.boundary = n.choice<BoundaryModel>(
+      "boundary", {{"dynamic", BoundaryModel::Dynamic}, {"extrapolated", BoundaryModel::Extrapolated}},
+      BoundaryModel::Dynamic);
   nc.expected_max_speed = n.real("expected_max_speed", 0.0, Range::non_negative());
   nc.sound_speed_factor = n.real("sound_speed_factor", 10.0, Range::at_least(1));
-  nc.integrator = n.choice<Integrator>("integrator", {{"verlet", Integrator::Verlet}, {"symplectic", Integrator::Symplectic}},
-                                      Integrator::Verlet);
+  nc.integrator = n.choice<Integrator>(
+      "integrator", {{"verlet", Integrator::Verlet}, {"symplectic", Integrator::Symplectic}}, Integrator::Verlet);
   if (nc.integrator == Integrator::Symplectic && n.has("verlet_steps"))
     n.fail("verlet_steps", "only used with integrator: verlet");
   nc.verlet_steps = n.integer("verlet_steps", 40, Range::between(1, 1000));
@@ -156,10 +156,10 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
   c.name = root.text("name", std::filesystem::path(src.file).stem().string());
   root.text("description", std::string());
   c.dimension = root.integer("dimension");
-  if (c.dimension != 2 && c.dimension != 3) root.fail("dimension", "must be 2 or 3 (got " + std::to_string(c.dimension) + ")");
+  if (c.dimension != 2 && c.dimension != 3)
+    root.fail("dimension", "must be 2 or 3 (got " + std::to_string(c.dimension) + ")");
   c.dp = root.real("dp", std::nullopt, Range::positive());
-  c.gravity = root.vector("gravity", c.dimension,
-                          c.dimension == 2 ? Vec3{0, -9.81, 0} : Vec3{0, 0, -9.81});
+  c.gravity = root.vector("gravity", c.dimension, c.dimension == 2 ? Vec3{0, -9.81, 0} : Vec3{0, 0, -9.81});
   read_domain(root, c);
   read_numerics(root, c);
 

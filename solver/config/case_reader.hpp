@@ -1,8 +1,8 @@
 #pragma once
 
 #include "config/case_config.hpp"
-#include "yaml/yaml_map.hpp"
 #include "yaml/case_error.hpp"
+#include "yaml/yaml_map.hpp"
 
 #include <string>
 #include <vector>

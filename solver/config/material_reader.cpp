@@ -17,15 +17,18 @@ struct YieldEntry {
 const std::vector<YieldEntry>& yield_laws() {
   static const std::vector<YieldEntry> laws = {
       {"none", {}, [](YamlMap&) -> YieldLaw { return NoYield{}; }},
-      {"constant", {"tau_y"},
+      {"constant",
+       {"tau_y"},
        [](YamlMap& y) -> YieldLaw { return ConstantYield{y.real("tau_y", std::nullopt, Range::non_negative())}; }},
-      {"mohr_coulomb", {"phi", "cohesion", "pore_pressure_ratio"},
+      {"mohr_coulomb",
+       {"phi", "cohesion", "pore_pressure_ratio"},
        [](YamlMap& y) -> YieldLaw {
          const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
          const Real c = y.real("cohesion", 0.0, Range::non_negative());
          return MohrCoulomb::make(phi, c, y.real("pore_pressure_ratio", 0.0, Range::closed_open(0, 1)));
        }},
-      {"drucker_prager", {"phi", "cohesion"},
+      {"drucker_prager",
+       {"phi", "cohesion"},
        [](YamlMap& y) -> YieldLaw {
          const Real phi = y.real("phi", std::nullopt, Range::closed_open(0, 90));
          return DruckerPrager::make(phi, y.real("cohesion", 0.0, Range::non_negative()));
@@ -67,8 +70,8 @@ void read_sediment(YamlMap& mat, MaterialConfig& m) {
   if (sc.saturated_density < m.density)
     s.fail("saturated_density", "must not be below the material's density " + std::to_string(m.density));
   sc.lambda_max = s.real("lambda_max", 0.9, Range::closed_open(0, 1));
-  sc.softening = s.choice<Softening>("softening", {{"with_debris", Softening::WithDebris}, {"yielding", Softening::Yielding}},
-                                     Softening::WithDebris);
+  sc.softening = s.choice<Softening>(
+      "softening", {{"with_debris", Softening::WithDebris}, {"yielding", Softening::Yielding}}, Softening::WithDebris);
   if (auto found = s.optional_map("water")) {
     YamlMap& w = *found;
     sc.water_density = w.real("density", 1000.0, Range::positive());

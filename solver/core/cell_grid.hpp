@@ -56,8 +56,8 @@ class CellGrid {
 
   // xi is the particle's position shifted to the image of the range's cells
   template <class Fn>
-  void visit_range(std::size_t i, const Vec<D>& xi, const std::vector<Vec<D>>& x, std::size_t begin,
-                   std::size_t end, Fn& fn) const {
+  void visit_range(std::size_t i, const Vec<D>& xi, const std::vector<Vec<D>>& x, std::size_t begin, std::size_t end,
+                   Fn& fn) const {
     for (std::size_t j = begin; j < end; ++j) {
       const Vec<D> r = xi - x[j];
       const Real r2 = r.squaredNorm();

@@ -49,8 +49,6 @@ class WendlandC2 {
 };
 
 // h = coefh * sqrt(dim) * dp (the DualSPHysics convention, docs/model.md).
-inline Real smoothing_length(int dim, Real coefh, Real dp) {
-  return coefh * std::sqrt(static_cast<Real>(dim)) * dp;
-}
+inline Real smoothing_length(int dim, Real coefh, Real dp) { return coefh * std::sqrt(static_cast<Real>(dim)) * dp; }
 
 }  // namespace df

@@ -76,7 +76,7 @@ class NeighbourList {
   bool periodic_;
   std::vector<std::uint32_t> offset_;  // size n + 1
   std::vector<std::uint32_t> index_;
-  std::vector<Vec<D>> x_ref_;          // positions at the last build
+  std::vector<Vec<D>> x_ref_;  // positions at the last build
   std::size_t builds_ = 0;
 };
 

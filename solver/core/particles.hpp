@@ -26,26 +26,26 @@ struct Particles {
   std::vector<Real> rho;          // density rho^n
   std::vector<Real> rho_prev;     // density rho^{n-1} (Verlet history)
   std::vector<Real> mass;
-  std::vector<Vec<D>> x0;         // initial position (erosion: initial bed surface)
-  std::vector<Vec<D>> disp;       // displacement since the start, unwrapped across periodic sides
+  std::vector<Vec<D>> x0;    // initial position (erosion: initial bed surface)
+  std::vector<Vec<D>> disp;  // displacement since the start, unwrapped across periodic sides
   std::vector<std::uint8_t> material;
   std::vector<Phase> phase;
-  std::vector<Real> at_rest;      // time a mobile bed particle has been at rest, unyielded
-  std::vector<Real> release_time; // a gate particle is removed at this time (else infinity)
+  std::vector<Real> at_rest;       // time a mobile bed particle has been at rest, unyielded
+  std::vector<Real> release_time;  // a gate particle is removed at this time (else infinity)
 
   // ---- derived every step -------------------------------------------------------
-  std::vector<Real> p;            // pressure, Tait EOS (1.4)
-  std::vector<Real> inv_rho;      // 1 / rho, for the pair terms
-  std::vector<Vec<D>> acc;        // dv/dt (1.2)
-  std::vector<Vec<D>> x_start;    // x^n during a symplectic step
-  std::vector<Vec<D>> v_wall;     // velocity a wall particle shows in viscous terms (no-slip)
-  std::vector<Real> drho;         // drho/dt (1.1) + density diffusion
-  std::vector<Real> signal;       // max_j h |v_ij . r_ij| / (r^2 + eta^2), for the time step
-  std::vector<Mat<D>> tau;        // viscous (deviatoric) stress, tau = 2 mu_eff D (3.1)
-  std::vector<Real> shear_rate;   // equivalent shear rate sqrt(2 D:D)
-  std::vector<Real> mu_eff;       // effective dynamic viscosity (3.2), after the cap
-  std::vector<Real> tau_y;        // yield stress (MC, or DP (3.4)-(3.5) with softening (3.9))
-  std::vector<Real> lambda;       // pore-pressure ratio p_pw / p_tot (3.8), clamped
+  std::vector<Real> p;                // pressure, Tait EOS (1.4)
+  std::vector<Real> inv_rho;          // 1 / rho, for the pair terms
+  std::vector<Vec<D>> acc;            // dv/dt (1.2)
+  std::vector<Vec<D>> x_start;        // x^n during a symplectic step
+  std::vector<Vec<D>> v_wall;         // velocity a wall particle shows in viscous terms (no-slip)
+  std::vector<Real> drho;             // drho/dt (1.1) + density diffusion
+  std::vector<Real> signal;           // max_j h |v_ij . r_ij| / (r^2 + eta^2), for the time step
+  std::vector<Mat<D>> tau;            // viscous (deviatoric) stress, tau = 2 mu_eff D (3.1)
+  std::vector<Real> shear_rate;       // equivalent shear rate sqrt(2 D:D)
+  std::vector<Real> mu_eff;           // effective dynamic viscosity (3.2), after the cap
+  std::vector<Real> tau_y;            // yield stress (MC, or DP (3.4)-(3.5) with softening (3.9))
+  std::vector<Real> lambda;           // pore-pressure ratio p_pw / p_tot (3.8), clamped
   std::vector<std::uint8_t> yielded;  // rheology says the particle has yielded (phase change)
   std::vector<std::uint8_t> active;   // moves, or a moving particle is listed as its neighbour
 
@@ -80,8 +80,7 @@ struct Particles {
   }
 
   // Appends one particle; derived fields are sized by resize_derived().
-  void push_back(const Vec<D>& pos, const Vec<D>& vel, Real density, Real m, std::uint8_t mat,
-                 Phase ph) {
+  void push_back(const Vec<D>& pos, const Vec<D>& vel, Real density, Real m, std::uint8_t mat, Phase ph) {
     id.push_back(static_cast<std::uint32_t>(id.size()));
     x.push_back(pos);
     v.push_back(vel);

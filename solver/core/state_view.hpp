@@ -20,7 +20,7 @@ enum class FieldType { Float64, UInt8, UInt32 };
 struct FieldView {
   std::string name;
   FieldType type = FieldType::Float64;
-  int components = 1;        // 1, or the dimension for vectors
+  int components = 1;          // 1, or the dimension for vectors
   const void* data = nullptr;  // count * components values, component-fastest
 };
 

@@ -32,9 +32,7 @@ enum class Phase : std::uint8_t {
 };
 
 inline constexpr bool moves(Phase p) { return p == Phase::Fluid || p == Phase::SedimentMobile; }
-inline constexpr bool is_sediment(Phase p) {
-  return p == Phase::SedimentStatic || p == Phase::SedimentMobile;
-}
+inline constexpr bool is_sediment(Phase p) { return p == Phase::SedimentStatic || p == Phase::SedimentMobile; }
 
 inline constexpr std::string_view phase_name(Phase p) {
   switch (p) {

@@ -56,7 +56,7 @@ class BedGrid {
   Real dp_, cell_;
   int nx_ = 0, ny_ = 1;
   Real x0_ = 0, y0_ = 0;
-  std::vector<Real> base_;        // bottom of the bed per cell
+  std::vector<Real> base_;  // bottom of the bed per cell
   std::vector<Real> initial_;
   std::vector<int> initial_count_;
 };

@@ -21,9 +21,8 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
   const std::size_t n = P.size();
   const auto flowing = [&](std::size_t i) { return moves(P.phase[i]); };
 
-  const Real kinetic = reduce_sum<Real>(n, 0.0, [&](std::size_t i) {
-    return flowing(i) ? 0.5 * P.mass[i] * P.v[i].squaredNorm() : 0.0;
-  });
+  const Real kinetic = reduce_sum<Real>(
+      n, 0.0, [&](std::size_t i) { return flowing(i) ? 0.5 * P.mass[i] * P.v[i].squaredNorm() : 0.0; });
   const Real vmax = reduce_max<Real>(n, 0.0, [&](std::size_t i) { return flowing(i) ? P.v[i].norm() : 0.0; });
   const Real lowest = std::numeric_limits<Real>::lowest();
   const Real front = reduce_max<Real>(n, lowest, [&](std::size_t i) {
@@ -33,16 +32,16 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
     return count >= min_neighbours ? P.x[i][0] : lowest;
   });
   const std::size_t n_flowing = reduce_sum<std::size_t>(n, 0, [&](std::size_t i) { return std::size_t{flowing(i)}; });
-  const std::size_t n_mobile = reduce_sum<std::size_t>(
-      n, 0, [&](std::size_t i) { return std::size_t{P.phase[i] == Phase::SedimentMobile}; });
+  const std::size_t n_mobile =
+      reduce_sum<std::size_t>(n, 0, [&](std::size_t i) { return std::size_t{P.phase[i] == Phase::SedimentMobile}; });
   // entrained: bed sediment displaced more than one spacing from where it lay
   const Real dp2 = dp * dp;
   const Real entrained = reduce_sum<Real>(n, 0.0, [&](std::size_t i) {
     if (!is_sediment(P.phase[i]) || P.disp[i].squaredNorm() <= dp2) return 0.0;
     return P.mass[i] / mats[P.material[i]].eos.rho0();
   });
-  const Real max_sediment_disp = reduce_max<Real>(
-      n, 0.0, [&](std::size_t i) { return is_sediment(P.phase[i]) ? P.disp[i].norm() : 0.0; });
+  const Real max_sediment_disp =
+      reduce_max<Real>(n, 0.0, [&](std::size_t i) { return is_sediment(P.phase[i]) ? P.disp[i].norm() : 0.0; });
 
   DiagnosticsView d;
   auto add = [&](const char* name, Real v) {
@@ -68,9 +67,8 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
       return true;
     };
     const Real area = D == 3 ? w * 2 * band : w;
-    const Real volume = reduce_sum<Real>(n, 0.0, [&](std::size_t i) {
-      return flowing(i) && in_window(P.x[i]) ? P.mass[i] / P.rho[i] : 0.0;
-    });
+    const Real volume = reduce_sum<Real>(
+        n, 0.0, [&](std::size_t i) { return flowing(i) && in_window(P.x[i]) ? P.mass[i] / P.rho[i] : 0.0; });
     struct Sum {
       Real p = 0, count = 0;
       Sum& operator+=(const Sum& o) {

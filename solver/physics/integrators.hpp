@@ -17,8 +17,7 @@ namespace df {
 // v^{n+1} = v^n + dt F^n decouples the two chains. Walls evolve only their density,
 // which may not fall below rho_0 (so they never pull fluid in).
 template <int D>
-void verlet_update(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& dom, Real dt,
-                   bool euler) {
+void verlet_update(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& dom, Real dt, bool euler) {
   const Real two_dt = 2.0 * dt, half_dt2 = 0.5 * dt * dt;
   for_each_particle(P.size(), [&](std::size_t i) {
     const Real rho_new = euler ? P.rho[i] + dt * P.drho[i] : P.rho_prev[i] + two_dt * P.drho[i];

@@ -20,9 +20,9 @@ struct Material {
   Real K = 0;       // consistency rho_0 nu
   Real mu_max = 0;  // the flow law's cap on mu_eff, 0 = none
 
-  bool bed = false;      // has a sediment block: pore pressure (3.8)
-  Real saturation = 0;   // S
-  Tait water;            // EOS of the pore water, evaluated at the bed's density ratio
+  bool bed = false;     // has a sediment block: pore pressure (3.8)
+  Real saturation = 0;  // S
+  Tait water;           // EOS of the pore water, evaluated at the bed's density ratio
   Real lambda_max = 0.9;
   bool soften_without_debris = false;  // sediment.softening: yielding
 

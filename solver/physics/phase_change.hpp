@@ -14,8 +14,7 @@ struct PhaseChange {
   Real rest_speed2 = 1e-4;  // squared rest speed
   Real rest_time = 0.05;
 
-  explicit PhaseChange(const PhaseChangeConfig& c)
-      : rest_speed2(c.rest_speed * c.rest_speed), rest_time(c.rest_time) {}
+  explicit PhaseChange(const PhaseChangeConfig& c) : rest_speed2(c.rest_speed * c.rest_speed), rest_time(c.rest_time) {}
 
   // The phase after a step of dt; `at_rest` is the time the particle has been at rest
   // and unyielded, updated here.

@@ -43,10 +43,9 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
               // a moving particle sees the walls' no-slip velocity; a static bed particle
               // the true velocities, which decide whether it yields
               const bool mobile = moves(ph);
-              const VelocityGradient<D> grad_u =
-                  velocity_gradient(i, P, nlist, kernel, [&](std::size_t j) -> const Vec<D>& {
-                    return mobile && !moves(P.phase[j]) ? P.v_wall[j] : P.v[j];
-                  });
+              const VelocityGradient<D> grad_u = velocity_gradient(
+                  i, P, nlist, kernel,
+                  [&](std::size_t j) -> const Vec<D>& { return mobile && !moves(P.phase[j]) ? P.v_wall[j] : P.v[j]; });
               S = terms::deviatoric_strain_rate<D>(grad_u.L);
               in.shear_rate = terms::equivalent_shear_rate<D>(S, grad_u.L.trace());
               in.debris_neighbours = grad_u.fluid_neighbours;

@@ -11,8 +11,7 @@ class Tait {
  public:
   Tait() = default;
   Tait(Real rho0, Real c0, Real gamma)
-      : rho0_(rho0), c0_(c0), gamma_(gamma), b_(c0 * c0 * rho0 / gamma), inv_rho0_(1.0 / rho0),
-        seven_(gamma == 7.0) {}
+      : rho0_(rho0), c0_(c0), gamma_(gamma), b_(c0 * c0 * rho0 / gamma), inv_rho0_(1.0 / rho0), seven_(gamma == 7.0) {}
 
   Real rho0() const { return rho0_; }
   Real c0() const { return c0_; }

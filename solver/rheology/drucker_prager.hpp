@@ -24,7 +24,8 @@ struct DruckerPrager {
 
   Real stress(Real p, Real lambda, bool soften) const {
     if (soften && lambda > 0)
-      return rheology::drucker_prager_yield(p, rheology::drucker_prager(rheology::softened_friction(phi, lambda), cohesion));
+      return rheology::drucker_prager_yield(
+          p, rheology::drucker_prager(rheology::softened_friction(phi, lambda), cohesion));
     return rheology::drucker_prager_yield(p, unsoftened);
   }
   Real lambda(Real bed_lambda) const { return bed_lambda; }

@@ -45,9 +45,7 @@ inline Real simple_shear_stress(Real g, Real tau_y, Real K, Real m, Real n) {
 }
 
 // Mohr-Coulomb yield stress for the debris: c + p tan(phi), p clamped at >= 0.
-inline Real mohr_coulomb(Real p, Real tan_phi, Real cohesion) {
-  return cohesion + std::max(p, 0.0) * tan_phi;
-}
+inline Real mohr_coulomb(Real p, Real tan_phi, Real cohesion) { return cohesion + std::max(p, 0.0) * tan_phi; }
 
 // Drucker-Prager coefficients (3.5), written with a positive a:
 //   a = 2 sqrt(3) sin(phi) / (3 - sin(phi)),  k = 2 sqrt(3) c cos(phi) / (3 - sin(phi)).

@@ -52,8 +52,8 @@ struct SofteningRule {
 
 // The constants of a material that its laws need besides their own.
 struct LawContext {
-  Real K = 0;                 // consistency rho_0 nu
-  Real yield_ratio = 0.8;     // phase_change.yield_stress_ratio
+  Real K = 0;              // consistency rho_0 nu
+  Real yield_ratio = 0.8;  // phase_change.yield_stress_ratio
   SofteningRule softening;
 };
 

@@ -6,9 +6,7 @@
 namespace df {
 
 namespace {
-double wall_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double wall_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 }  // namespace
 
 void Driver::add_sink(std::unique_ptr<OutputSink> sink, Trigger trigger, bool on_stop) {

@@ -16,10 +16,10 @@ namespace df {
 // What one step did, for the log and the progress line.
 struct StepInfo {
   Real dt = 0;
-  Real dt_force = 0;     // min_i sqrt(h / |f_i|)
-  Real dt_acoustic = 0;  // h / (c_s0 + max viscous signal)
-  Real dt_viscous = 0;   // h^2 / nu_max (infinite when no viscosity limits)
-  Real nu_max = 0;       // largest effective kinematic viscosity among mobile particles
+  Real dt_force = 0;          // min_i sqrt(h / |f_i|)
+  Real dt_acoustic = 0;       // h / (c_s0 + max viscous signal)
+  Real dt_viscous = 0;        // h^2 / nu_max (infinite when no viscosity limits)
+  Real nu_max = 0;            // largest effective kinematic viscosity among mobile particles
   std::size_t capped = 0;     // mobile particles whose mu_eff hit mu_max
   std::size_t removed = 0;    // particles that left the domain in this step
   std::size_t mobilised = 0;  // static -> mobile sediment in this step

@@ -1,9 +1,9 @@
 #include "setup/initial_state.hpp"
 
-#include "yaml/case_error.hpp"
 #include "core/cell_grid.hpp"
 #include "core/kernel.hpp"
 #include "setup/geometry.hpp"
+#include "yaml/case_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,8 +52,8 @@ void check_overlap(const Particles<D>& parts, const std::vector<std::uint16_t>& 
       if (a == b) {
         msg << first.where << ": particles closer than dp/2 inside one region";
       } else {
-        msg << first.where << ": overlaps geometry[" << std::max(a, b) << "] (line " << second.line
-            << "): particles " << std::sqrt(r2) / dp << " dp apart near (";
+        msg << first.where << ": overlaps geometry[" << std::max(a, b) << "] (line " << second.line << "): particles "
+            << std::sqrt(r2) / dp << " dp apart near (";
         for (int c = 0; c < D; ++c) msg << (c ? ", " : "") << xs[i][c];
         msg << ")";
       }
@@ -95,12 +95,12 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
     }
   }
   const Real height = std::max(hmax - hmin + dp, dp);
-  st.expected_max_speed = cfg.numerics.expected_max_speed > 0 ? cfg.numerics.expected_max_speed
-                                                              : std::sqrt(2.0 * gnorm * height);
+  st.expected_max_speed =
+      cfg.numerics.expected_max_speed > 0 ? cfg.numerics.expected_max_speed : std::sqrt(2.0 * gnorm * height);
   if (st.expected_max_speed <= 0) st.expected_max_speed = 1.0;
   if (cfg.numerics.expected_max_speed <= 0)
-    st.notes.push_back("expected maximum speed sqrt(2 g H) = " + fmt(st.expected_max_speed) + " m/s (H = " +
-                       fmt(height) + " m)");
+    st.notes.push_back("expected maximum speed sqrt(2 g H) = " + fmt(st.expected_max_speed) +
+                       " m/s (H = " + fmt(height) + " m)");
 
   for (const auto& mc : cfg.materials) {
     const Real c0 = mc.sound_speed > 0 ? mc.sound_speed : cfg.numerics.sound_speed_factor * st.expected_max_speed;
@@ -145,7 +145,8 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
     st.domain.lo = lo.array() - margin;
     st.domain.hi = hi.array() + margin;
   }
-  for (int a = 0; a < D; ++a) st.domain.periodic[static_cast<std::size_t>(a)] = cfg.domain.periodic[static_cast<std::size_t>(a)];
+  for (int a = 0; a < D; ++a)
+    st.domain.periodic[static_cast<std::size_t>(a)] = cfg.domain.periodic[static_cast<std::size_t>(a)];
 
   for (std::size_t i = 0; i < st.particles.size(); ++i) {
     Vec<D> x = st.particles.x[i];

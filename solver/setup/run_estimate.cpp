@@ -85,9 +85,7 @@ RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
 
 }  // namespace
 
-double RunEstimate::peak_bytes() const {
-  return fields + std::max(setup, lists) + output + insitu;
-}
+double RunEstimate::peak_bytes() const { return fields + std::max(setup, lists) + output + insitu; }
 
 RunEstimate estimate_run(const CaseConfig& cfg, bool vtk_output) {
   return cfg.dimension == 3 ? estimate<3>(cfg, vtk_output) : estimate<2>(cfg, vtk_output);

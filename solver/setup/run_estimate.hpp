@@ -14,8 +14,8 @@ namespace df {
 
 struct RunEstimate {
   double boundary = 0, fluid = 0, sediment = 0;  // particles by kind
-  double neighbours = 0;    // lattice neighbours within support + skin of one particle
-  double list_entries = 0;  // Verlet-list entries (wall-wall pairs are not listed)
+  double neighbours = 0;                         // lattice neighbours within support + skin of one particle
+  double list_entries = 0;                       // Verlet-list entries (wall-wall pairs are not listed)
 
   // bytes the run adds to the process, by what holds them
   double fields = 0;  // particle arrays (state, derived, sort scratch, per-particle scratch)

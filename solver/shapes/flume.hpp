@@ -11,7 +11,7 @@ struct FlumeShape final : Shape {
   Real upstream = 0;
   Real bend = 0;
   Real radius = 0;
-  Real slope = 0;      // the straight part's slope (degrees, true): sets the arc's turn
+  Real slope = 0;  // the straight part's slope (degrees, true): sets the arc's turn
   Real end_slope = 0;
   Real runout = 0;
   int layers = 3;

@@ -14,8 +14,8 @@
 namespace df::lattice {
 
 struct Axis {
-  int n;     // points inside [lo, hi]
-  Real s;    // spacing, (hi - lo) / n: within dp/4 of dp for n >= 2
+  int n;   // points inside [lo, hi]
+  Real s;  // spacing, (hi - lo) / n: within dp/4 of dp for n >= 2
 };
 
 inline const char* axis_name(int a, int dim) {

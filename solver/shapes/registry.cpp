@@ -11,9 +11,9 @@ namespace df {
 
 const std::vector<ShapeEntry>& shape_registry() {
   static const std::vector<ShapeEntry> table = {
-      {"box", ShapeRole::Region, &BoxShape::read},       {"tank", ShapeRole::Wall, &TankShape::read},
+      {"box", ShapeRole::Region, &BoxShape::read},         {"tank", ShapeRole::Wall, &TankShape::read},
       {"polygon", ShapeRole::Region, &PolygonShape::read}, {"channel", ShapeRole::Wall, &ChannelShape::read},
-      {"wall", ShapeRole::Wall, &WallShape::read},       {"flume", ShapeRole::Wall, &FlumeShape::read},
+      {"wall", ShapeRole::Wall, &WallShape::read},         {"flume", ShapeRole::Wall, &FlumeShape::read},
   };
   return table;
 }

@@ -18,14 +18,14 @@
 namespace df {
 
 struct Seed {
-  Vec3 x;          // position in the case's coordinates
-  Real volume;     // the lattice cell this particle stands for (its mass is rho_0 volume)
-  Real depth;      // distance below the region's top, along the frame's up axis
+  Vec3 x;       // position in the case's coordinates
+  Real volume;  // the lattice cell this particle stands for (its mass is rho_0 volume)
+  Real depth;   // distance below the region's top, along the frame's up axis
   Real release = std::numeric_limits<Real>::infinity();  // a gate particle leaves at this time
 };
 
 struct ShapeContext {
-  Placer place;       // the entry's frame
+  Placer place;  // the entry's frame
   int dimension = 2;
   Real dp = 0;
   std::string where;  // "case.yaml:40: geometry[2]", for messages

@@ -64,8 +64,9 @@ std::shared_ptr<const Shape> WallShape::read(YamlMap& shape, const ShapeReadCont
   if (auto found = shape.optional_map("gate")) {
     YamlMap& g = *found;
     GateConfig gate;
-    gate.opening = g.choice<GateOpening>(
-        "opening", {{"bottom_up", GateOpening::BottomUp}, {"centre_out", GateOpening::CentreOut}}, GateOpening::BottomUp);
+    gate.opening =
+        g.choice<GateOpening>("opening", {{"bottom_up", GateOpening::BottomUp}, {"centre_out", GateOpening::CentreOut}},
+                              GateOpening::BottomUp);
     const YAML::Node sch = g.child("schedule");
     const std::string sp = g.key_path("schedule");
     if (!sch.IsSequence() || sch.size() == 0) src.fail(sch, sp, "expected a list of [t, opened fraction] pairs");

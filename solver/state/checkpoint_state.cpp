@@ -70,12 +70,15 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
   }
   std::vector<Vec<D>> built;
   unraw(find_array(s, "neighbours_built_at"), built);
-  if (built.size() != P.size()) throw std::runtime_error("the checkpoint's neighbour positions do not match its particles");
+  if (built.size() != P.size())
+    throw std::runtime_error("the checkpoint's neighbour positions do not match its particles");
   return built;
 }
 
-template SolverState save_state<2>(const Particles<2>&, const StepCounters&, const NeighbourList<2>&, const BedGrid<2>&);
-template SolverState save_state<3>(const Particles<3>&, const StepCounters&, const NeighbourList<3>&, const BedGrid<3>&);
+template SolverState save_state<2>(const Particles<2>&, const StepCounters&, const NeighbourList<2>&,
+                                   const BedGrid<2>&);
+template SolverState save_state<3>(const Particles<3>&, const StepCounters&, const NeighbourList<3>&,
+                                   const BedGrid<3>&);
 template std::vector<Vec<2>> restore_state<2>(const SolverState&, Particles<2>&, StepCounters&, BedGrid<2>&);
 template std::vector<Vec<3>> restore_state<3>(const SolverState&, Particles<3>&, StepCounters&, BedGrid<3>&);
 

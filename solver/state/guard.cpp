@@ -32,8 +32,8 @@ std::string guard_violation(const GuardConfig& g, const Particles<D>& P, const s
   switch (why(bad)) {
     case NonFinite: msg << "has a non-finite position, velocity or density"; break;
     case Density:
-      msg << "has density " << P.rho[bad] << " kg/m^3, outside " << mat.eos.rho0() << " +- "
-          << 100 * g.density_band << " % (guard.density_band)";
+      msg << "has density " << P.rho[bad] << " kg/m^3, outside " << mat.eos.rho0() << " +- " << 100 * g.density_band
+          << " % (guard.density_band)";
       break;
     default:
       msg << "moves at " << P.v[bad].norm() << " m/s, over " << g.speed_factor << " x the expected "

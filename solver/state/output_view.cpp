@@ -19,10 +19,10 @@ StateView output_view(const OutputSources<D>& in) {
     s.bed.dims = in.bed.dims();
     s.bed.origin = in.bed.origin();
     s.bed.cell = in.bed.cell();
-    for (const auto& [name, field] : {std::pair{"initial_height", &in.bed.initial_height()},
-                                      std::pair{"static_height", &fields->static_height},
-                                      std::pair{"erosion_depth", &fields->erosion_depth},
-                                      std::pair{"entrained_fraction", &fields->entrained_fraction}})
+    for (const auto& [name, field] :
+         {std::pair{"initial_height", &in.bed.initial_height()}, std::pair{"static_height", &fields->static_height},
+          std::pair{"erosion_depth", &fields->erosion_depth},
+          std::pair{"entrained_fraction", &fields->entrained_fraction}})
       s.bed.fields.push_back({name, FieldType::Float64, 1, field->data()});
     s.owned = std::move(fields);
   }
@@ -32,7 +32,9 @@ StateView output_view(const OutputSources<D>& in) {
   s.time = in.counters.time;
   s.step = in.counters.steps;
   s.dt = in.dt;
-  auto add = [&](const char* name, FieldType t, int comps, const void* data) { s.fields.push_back({name, t, comps, data}); };
+  auto add = [&](const char* name, FieldType t, int comps, const void* data) {
+    s.fields.push_back({name, t, comps, data});
+  };
   add("position", FieldType::Float64, D, P.x.data());
   add("velocity", FieldType::Float64, D, P.v.data());
   add("density", FieldType::Float64, 1, P.rho.data());

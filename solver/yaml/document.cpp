@@ -13,8 +13,7 @@ namespace {
 // Applies "a.b.c=value" to the tree.
 void apply_override(YAML::Node& root, const std::string& assignment, YamlSource& src) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw CaseError(src.file + ": --set " + assignment + ": expected key=value");
+  if (eq == std::string::npos || eq == 0) throw CaseError(src.file + ": --set " + assignment + ": expected key=value");
   const std::string path = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   std::vector<std::string> parts;

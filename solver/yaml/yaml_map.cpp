@@ -58,14 +58,16 @@ void check_range(Real v, const Range& r, const YAML::Node& n, const std::string&
   if (r.min) {
     const bool bad = r.min_open ? !(v > *r.min) : !(v >= *r.min);
     if (bad)
-      src.fail(n, path, std::string("must be ") + (r.min_open ? "> " : ">= ") + format_number(*r.min) +
-                            " (got " + format_number(v) + ")");
+      src.fail(n, path,
+               std::string("must be ") + (r.min_open ? "> " : ">= ") + format_number(*r.min) + " (got " +
+                   format_number(v) + ")");
   }
   if (r.max) {
     const bool bad = r.max_open ? !(v < *r.max) : !(v <= *r.max);
     if (bad)
-      src.fail(n, path, std::string("must be ") + (r.max_open ? "< " : "<= ") + format_number(*r.max) +
-                            " (got " + format_number(v) + ")");
+      src.fail(n, path,
+               std::string("must be ") + (r.max_open ? "< " : "<= ") + format_number(*r.max) + " (got " +
+                   format_number(v) + ")");
   }
 }
 
@@ -160,7 +162,9 @@ std::array<Real, 2> YamlMap::pair(const std::string& key, std::optional<std::arr
   if (!n) return *fallback;
   const std::string p = key_path(key);
   if (!n.IsSequence() || n.size() != 2)
-    src_.fail(n, p, "expected a list of 2 numbers, got " + (n.IsSequence() ? std::to_string(n.size()) + " values" : node_text(n)));
+    src_.fail(
+        n, p,
+        "expected a list of 2 numbers, got " + (n.IsSequence() ? std::to_string(n.size()) + " values" : node_text(n)));
   return {yaml_real(n[0], p, src_), yaml_real(n[1], p, src_)};
 }
 
@@ -169,7 +173,8 @@ namespace {
 void check_duplicates(const YAML::Node& n, const std::string& path, const YamlSource& src, int depth) {
   if (depth > 64) src.fail(n, path, "nested deeper than 64 levels (a recursive alias?)");
   if (n.IsSequence()) {
-    for (std::size_t k = 0; k < n.size(); ++k) check_duplicates(n[k], path + "[" + std::to_string(k) + "]", src, depth + 1);
+    for (std::size_t k = 0; k < n.size(); ++k)
+      check_duplicates(n[k], path + "[" + std::to_string(k) + "]", src, depth + 1);
     return;
   }
   if (!n.IsMap()) return;
@@ -180,8 +185,9 @@ void check_duplicates(const YAML::Node& n, const std::string& path, const YamlSo
     if (!key.empty()) {
       const auto [at, fresh] = seen.emplace(key, it->first.Mark());
       if (!fresh)
-        src.fail(it->first, child,
-                 "duplicate key (first given at line " + std::to_string(at->second.line + 1) + "; a key may appear once)");
+        src.fail(
+            it->first, child,
+            "duplicate key (first given at line " + std::to_string(at->second.line + 1) + "; a key may appear once)");
     }
     check_duplicates(it->second, child, src, depth + 1);
   }

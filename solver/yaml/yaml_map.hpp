@@ -3,8 +3,8 @@
 // reported as unknown.
 #pragma once
 
-#include "yaml/case_error.hpp"
 #include "core/types.hpp"
+#include "yaml/case_error.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -37,11 +37,11 @@ struct Range {
 
   static Range positive() { return {0.0, std::nullopt, true, false}; }
   static Range non_negative() { return {0.0, std::nullopt, false, false}; }
-  static Range between(Real a, Real b) { return {a, b, false, false}; }         // [a, b]
-  static Range closed_open(Real a, Real b) { return {a, b, false, true}; }     // [a, b)
-  static Range open_closed(Real a, Real b) { return {a, b, true, false}; }     // (a, b]
-  static Range open(Real a, Real b) { return {a, b, true, true}; }             // (a, b)
-  static Range at_least(Real a) { return {a, std::nullopt, false, false}; }    // [a, inf)
+  static Range between(Real a, Real b) { return {a, b, false, false}; }      // [a, b]
+  static Range closed_open(Real a, Real b) { return {a, b, false, true}; }   // [a, b)
+  static Range open_closed(Real a, Real b) { return {a, b, true, false}; }   // (a, b]
+  static Range open(Real a, Real b) { return {a, b, true, true}; }           // (a, b)
+  static Range at_least(Real a) { return {a, std::nullopt, false, false}; }  // [a, inf)
 };
 
 class YamlMap {
@@ -83,7 +83,8 @@ class YamlMap {
       if (name == word) return value;
     std::string known;
     for (const auto& [name, value] : options) known += (known.empty() ? "" : ", ") + name;
-    src_.fail(std::as_const(node_)[key], key_path(key), "unknown choice '" + word + "' (expected one of: " + known + ")");
+    src_.fail(std::as_const(node_)[key], key_path(key),
+              "unknown choice '" + word + "' (expected one of: " + known + ")");
   }
 
   // Reports the first key that was never read. Call once all keys are read.
@@ -110,7 +111,6 @@ void check_duplicate_keys(const YAML::Node& root, const YamlSource& src);
 Real yaml_real(const YAML::Node& n, const std::string& path, const YamlSource& src);
 
 // Checks `value` against `range`, or fails naming the path.
-void check_range(Real value, const Range& range, const YAML::Node& n, const std::string& path,
-                 const YamlSource& src);
+void check_range(Real value, const Range& range, const YAML::Node& n, const std::string& path, const YamlSource& src);
 
 }  // namespace df

@@ -36,8 +36,8 @@ TEST(Hydrostatic, PressureAtTheBottomAfterSettling) {
   }
   ASSERT_GT(bottom, 50);
   const double ratio = p_sum / expect_sum;
-  std::printf("bottom pressure / (rho g (H - z)) = %.4f over %d particles; max speed %.3g m/s (%.3g sqrt(gH))\n",
-              ratio, bottom, vmax, vmax / std::sqrt(g * H));
+  std::printf("bottom pressure / (rho g (H - z)) = %.4f over %d particles; max speed %.3g m/s (%.3g sqrt(gH))\n", ratio,
+              bottom, vmax, vmax / std::sqrt(g * H));
   EXPECT_NEAR(ratio, 1.0, 0.05);
   EXPECT_LT(vmax, 0.02 * std::sqrt(g * H));  // small: 2 % of the long-wave speed
   EXPECT_EQ(sim.removed_count(), 0u);

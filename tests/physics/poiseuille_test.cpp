@@ -22,13 +22,13 @@ double bingham(double z) {
 }
 
 struct ProfileError {
-  double l2 = 0;       // relative to the plug speed
-  double plug = 0;     // mean speed of particles in the plug, relative to the analytic one
+  double l2 = 0;    // relative to the plug speed
+  double plug = 0;  // mean speed of particles in the plug, relative to the analytic one
 };
 
 ProfileError run(double dp) {
-  const CaseConfig cfg = test::load_case(test::source_path("cases/bingham_poiseuille_2d.yaml"),
-                                         {"dp=" + std::to_string(dp)});
+  const CaseConfig cfg =
+      test::load_case(test::source_path("cases/bingham_poiseuille_2d.yaml"), {"dp=" + std::to_string(dp)});
   Simulation<2> sim(cfg);
   test::run_until(sim, cfg.time.end);
   const auto& P = sim.particles();

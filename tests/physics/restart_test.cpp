@@ -52,9 +52,7 @@ void restart_matches(const std::string& case_file, const std::vector<std::string
   expect_same_state(straight->save_state(), resumed->save_state());
 }
 
-TEST(Restart, BitwiseEquivalentVerletDamBreak) {
-  restart_matches("cases/dam_break_2d.yaml", {"dp=0.0073"}, 1200);
-}
+TEST(Restart, BitwiseEquivalentVerletDamBreak) { restart_matches("cases/dam_break_2d.yaml", {"dp=0.0073"}, 1200); }
 
 TEST(Restart, BitwiseEquivalentViscoplasticWetBed) {
   // symplectic steps, rheology, softening and the phase change (its rest clocks too)
@@ -76,7 +74,9 @@ class DamagedCheckpoint : public ::testing::Test {
     std::ifstream in(file, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  void rewrite() const { std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }
+  void rewrite() const {
+    std::ofstream(file, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
   std::string refusal() const {
     try {
       checkpoint::read(file);

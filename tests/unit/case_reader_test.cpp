@@ -71,7 +71,9 @@ TEST(CaseReader, ThreeDimensionalVectorsInTwoDimensions) {
   EXPECT_DOUBLE_EQ(c.geometry[1].shape_as<BoxShape>().max[0], 0.1);
   EXPECT_DOUBLE_EQ(c.geometry[1].shape_as<BoxShape>().max[1], 0.1);
   expect_error(with("max: [0.1, 0.1]", "max: [0.1, y, 0.1]"), R"(box\.max: expected a number, got 'y')");
-  const CaseConfig w = read_case_text(with("  - box: {min: [0, 0], max: [0.1, 0.1]}", "  - polygon: {vertices: [[0, 0], [0.1, 0], [0, 0.1]], width: [-1, 1]}"), "tiny.yaml");
+  const CaseConfig w = read_case_text(with("  - box: {min: [0, 0], max: [0.1, 0.1]}",
+                                           "  - polygon: {vertices: [[0, 0], [0.1, 0], [0, 0.1]], width: [-1, 1]}"),
+                                      "tiny.yaml");
   EXPECT_EQ(w.geometry[1].shape_key, "polygon");
 }
 
@@ -116,13 +118,17 @@ TEST(CaseReader, UnknownChoiceAndMaterial) {
   const std::string bed = with("    density: 1000\n",
                                "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n"
                                "    sediment: {saturation: 1, softening: always}\n");
-  expect_error(bed, R"(materials\.water\.sediment\.softening: unknown choice 'always' \(expected one of: with_debris, yielding\))");
-  expect_error(with("kind: fluid", "kind: lava"), R"(geometry\[1\]\.kind: unknown choice 'lava' \(expected one of: boundary, fluid, sediment\))");
+  expect_error(
+      bed,
+      R"(materials\.water\.sediment\.softening: unknown choice 'always' \(expected one of: with_debris, yielding\))");
+  expect_error(with("kind: fluid", "kind: lava"),
+               R"(geometry\[1\]\.kind: unknown choice 'lava' \(expected one of: boundary, fluid, sediment\))");
   expect_error(with("material: water", "material: mud"), R"(geometry\[1\]\.material: no material named 'mud')");
 }
 
 TEST(CaseReader, ConflictingKeys) {
-  expect_error(with("  - box: {min: [0, 0], max: [0.1, 0.1]}\n", "  - box: {min: [0, 0], max: [0.1, 0.1]}\n    tank: {min: [0, 0], max: [1, 1]}\n"),
+  expect_error(with("  - box: {min: [0, 0], max: [0.1, 0.1]}\n",
+                    "  - box: {min: [0, 0], max: [0.1, 0.1]}\n    tank: {min: [0, 0], max: [1, 1]}\n"),
                R"(geometry\[1\]\.tank: conflicts with 'box')");
   expect_error(with("    density: 1000\n", "    density: 1000\n    yield: {criterion: constant, tau_y: 1}\n"),
                R"(materials\.water\.yield: only used with rheology: hbp)");
@@ -131,16 +137,18 @@ TEST(CaseReader, ConflictingKeys) {
                R"(materials\.water\.yield\.tau_y: only used with criterion: constant)");
   expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: constant, tau_y: 1, phi: 30}\n"),
                R"(materials\.water\.yield\.phi: only used with criterion: mohr_coulomb or drucker_prager)");
-  expect_error(with("    density: 1000\n", hbp + "    yield: {criterion: drucker_prager, phi: 30, pore_pressure_ratio: 0.5}\n"),
-               R"(materials\.water\.yield\.pore_pressure_ratio: only used with criterion: mohr_coulomb)");
+  expect_error(
+      with("    density: 1000\n", hbp + "    yield: {criterion: drucker_prager, phi: 30, pore_pressure_ratio: 0.5}\n"),
+      R"(materials\.water\.yield\.pore_pressure_ratio: only used with criterion: mohr_coulomb)");
 }
 
 // The laws a case names arrive in the config as values, their derived constants computed.
 TEST(CaseReader, MaterialLawsAsValues) {
-  const CaseConfig c = read_case_text(
-      with("    density: 1000\n", "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n    mu_max: 50\n"
-                                   "    yield: {criterion: mohr_coulomb, phi: 45, pore_pressure_ratio: 0.25}\n"),
-      "tiny.yaml");
+  const CaseConfig c =
+      read_case_text(with("    density: 1000\n",
+                          "    density: 1000\n    rheology: hbp\n    viscosity: 0.01\n    mu_max: 50\n"
+                          "    yield: {criterion: mohr_coulomb, phi: 45, pore_pressure_ratio: 0.25}\n"),
+                     "tiny.yaml");
   const MaterialConfig& m = c.materials[0];
   ASSERT_TRUE(std::holds_alternative<HBP>(m.flow));
   EXPECT_DOUBLE_EQ(std::get<HBP>(m.flow).mu_max, 50.0);
@@ -153,7 +161,8 @@ TEST(CaseReader, MaterialLawsAsValues) {
 // keys are checked like every other.
 TEST(CaseReader, ApplicationSettingsBesideThePhysics) {
   const std::string text =
-      std::string(kValid) + "insitu: {pipelines: [extracts], every_steps: 5}\ncheckpoint: {keep: 2}\noutput: {vtk: false}\n";
+      std::string(kValid) +
+      "insitu: {pipelines: [extracts], every_steps: 5}\ncheckpoint: {keep: 2}\noutput: {vtk: false}\n";
   const app::RunCase r = app::read_run_case_text(text, "tiny.yaml", {});
   EXPECT_EQ(r.cfg.name, "tiny");
   ASSERT_EQ(r.settings.insitu.pipelines.size(), 1u);
@@ -170,7 +179,8 @@ TEST(CaseReader, ApplicationSettingsBesideThePhysics) {
   };
   EXPECT_TRUE(std::regex_search(error(std::string(kValid) + "output: {vtk: false, png: true}\n"),
                                 std::regex(R"(tiny\.yaml:\d+: output\.png: unknown key)")));
-  EXPECT_TRUE(std::regex_search(error(std::string(kValid) + "outputs: {vtk: false}\n"), std::regex(R"(outputs: unknown key)")));
+  EXPECT_TRUE(
+      std::regex_search(error(std::string(kValid) + "outputs: {vtk: false}\n"), std::regex(R"(outputs: unknown key)")));
   // the physics alone does not read them
   expect_error(std::string(kValid) + "output: {vtk: false}\n", R"(output: unknown key)");
 }
@@ -188,7 +198,8 @@ TEST(CaseReader, MalformedYaml) {
 // yaml-cpp keeps both pairs of a repeated key and reads the first: every map of the
 // document is checked, and the message names both lines.
 TEST(CaseReader, DuplicateKeysNameBothLines) {
-  expect_error(with("dp: 0.01\n", "dp: 0.01\ndp: 0.02\n"), R"(^test\.yaml:4: dp: duplicate key \(first given at line 3)");
+  expect_error(with("dp: 0.01\n", "dp: 0.01\ndp: 0.02\n"),
+               R"(^test\.yaml:4: dp: duplicate key \(first given at line 3)");
   expect_error(with("    density: 1000\n", "    density: 1000\n    density: 1200\n"),
                R"(^test\.yaml:7: materials\.water\.density: duplicate key \(first given at line 6)");
   expect_error(with("    kind: fluid\n", "    kind: fluid\n    kind: sediment\n"),

@@ -144,7 +144,8 @@ TEST(InitialState, ParticlesOutsideTheDomainAreAnError) {
     build_initial_state<2>(cfg);
     FAIL() << "no error";
   } catch (const CaseError& e) {
-    EXPECT_NE(std::string(e.what()).find("c.yaml:7: geometry[0]: places particles outside the domain"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("c.yaml:7: geometry[0]: places particles outside the domain"),
+              std::string::npos)
         << e.what();
   }
 }

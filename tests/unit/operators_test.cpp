@@ -1,7 +1,7 @@
 // The SPH velocity gradient that the rheology uses, on linear fields u = A x + b:
 // away from the free surface it must return A.
-#include "core/cell_grid.hpp"
 #include "physics/operators.hpp"
+#include "core/cell_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -52,7 +52,8 @@ TEST(Rheology, PlateauViscosityAtRest) {
   const double tau_y = 35.0, K = 33.0, m = 100.0;
   EXPECT_NEAR(rheology::effective_viscosity(0.0, tau_y, K, m, 1.0), m * tau_y + K, 1e-9);
   EXPECT_NEAR(rheology::effective_viscosity(1e-9, tau_y, K, m, 1.0), m * tau_y + K, 1e-3);
-  EXPECT_NEAR(rheology::effective_viscosity(1e-5, tau_y, 0.0, m, 1.0) / (m * tau_y), (1 - std::exp(-m * 1e-5)) / (m * 1e-5), 1e-12);
+  EXPECT_NEAR(rheology::effective_viscosity(1e-5, tau_y, 0.0, m, 1.0) / (m * tau_y),
+              (1 - std::exp(-m * 1e-5)) / (m * 1e-5), 1e-12);
   // and it falls off once m g >> 1: the "mutation" the phase change detects
   EXPECT_LT(rheology::effective_viscosity(1.0, tau_y, 0.0, m, 1.0), 0.011 * m * tau_y);
   EXPECT_DOUBLE_EQ(rheology::papanastasiou_factor(0.0), 1.0);
@@ -111,7 +112,8 @@ TEST(Rheology, BedMaterialPorePressureAndYield) {
   EXPECT_NEAR(lambda, 1000.0 / 1750.0, 1e-12);
   // unsoftened and softened Drucker-Prager
   EXPECT_NEAR(m.yield_stress(p, lambda, false), 0.944625 * p + 1.125760, 1e-3);
-  const rheology::DruckerPragerCoefficients soft = rheology::drucker_prager(rheology::softened_friction(40 * kDeg, lambda), 1.0);
+  const rheology::DruckerPragerCoefficients soft =
+      rheology::drucker_prager(rheology::softened_friction(40 * kDeg, lambda), 1.0);
   EXPECT_NEAR(m.yield_stress(p, lambda, true), soft.a * p + soft.k, 1e-9);
   EXPECT_LT(m.yield_stress(p, lambda, true), 0.6 * m.yield_stress(p, lambda, false));
   // who is softened: a yielding particle with pore pressure and debris in its support;

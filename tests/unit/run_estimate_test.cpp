@@ -2,10 +2,10 @@
 // particles generate() makes, for every shape of every shipped case (2-D and 3-D), and
 // a mistaken dp estimated at once. The memory figure itself is checked against the
 // measured peak of whole runs in tests/cli (memory_estimate.cmake).
+#include "setup/run_estimate.hpp"
 #include "app_settings.hpp"
 #include "config/case_reader.hpp"
 #include "setup/geometry.hpp"
-#include "setup/run_estimate.hpp"
 #include "shapes/box.hpp"
 #include "shapes/channel.hpp"
 #include "shapes/polygon.hpp"

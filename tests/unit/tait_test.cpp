@@ -21,7 +21,8 @@ TEST(Tait, PressureFormula) {
 TEST(Tait, DensityInvertsPressure) {
   for (double gamma : {7.0, 1.0, 3.5}) {
     const Tait eos(1650.0, 35.0, gamma);
-    for (double p : {-500.0, 0.0, 1234.5, 8.0e4}) EXPECT_NEAR(eos.pressure(eos.density(p)), p, 1e-7 * (1 + std::abs(p)));
+    for (double p : {-500.0, 0.0, 1234.5, 8.0e4})
+      EXPECT_NEAR(eos.pressure(eos.density(p)), p, 1e-7 * (1 + std::abs(p)));
   }
 }
 
