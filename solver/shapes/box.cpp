@@ -13,16 +13,23 @@ void read_min_max(YamlMap& shape, int dim, Vec3& min, Vec3& max) {
     if (!(max[a] > min[a])) shape.fail("max", "must be greater than min along every axis");
 }
 
+// The lattice of [min, max] along each axis, and the volume of one of its cells.
+std::array<lattice::Axis, 3> axes(const Vec3& min, const Vec3& max, const ShapeContext& c, Real& volume) {
+  std::array<lattice::Axis, 3> ax{};
+  volume = 1;
+  for (int a = 0; a < c.dimension; ++a) {
+    ax[a] = lattice::axis(min[a], max[a], c.dp, c.where, a, c.dimension);
+    volume *= ax[a].s;
+  }
+  return ax;
+}
+
 }  // namespace
 
 std::vector<Seed> BoxShape::generate(const ShapeContext& c) const {
   const int dim = c.dimension;
-  std::array<lattice::Axis, 3> ax{};
   Real volume = 1;
-  for (int a = 0; a < dim; ++a) {
-    ax[a] = lattice::axis(min[a], max[a], c.dp, c.where, a, dim);
-    volume *= ax[a].s;
-  }
+  const std::array<lattice::Axis, 3> ax = axes(min, max, c, volume);
   const int up = dim - 1;
   std::vector<Seed> out;
   const int ny = dim == 3 ? ax[1].n : 1;
@@ -51,12 +58,8 @@ std::shared_ptr<const Shape> BoxShape::read(YamlMap& shape, const ShapeReadConte
 
 std::vector<Seed> TankShape::generate(const ShapeContext& c) const {
   const int dim = c.dimension;
-  std::array<lattice::Axis, 3> ax{};
   Real volume = 1;
-  for (int a = 0; a < dim; ++a) {
-    ax[a] = lattice::axis(min[a], max[a], c.dp, c.where, a, dim);
-    volume *= ax[a].s;
-  }
+  const std::array<lattice::Axis, 3> ax = axes(min, max, c, volume);
   const int up = dim - 1;
   const int L = layers;
   std::vector<Seed> out;
