@@ -21,7 +21,7 @@ InsituPlan plan_insitu(const CaseConfig& cfg, const InsituConfig& insitu, const 
     try {
       const catalyst::Pipeline p = catalyst::resolve_pipeline(n, DEBRISFLOW_PIPELINES_DIR, base);
       plan.scripts.push_back(p.script.string());
-      plan.renders = plan.renders || catalyst::renders(p);
+      plan.rendering += catalyst::renders(p) ? 1 : 0;
     } catch (const catalyst::InsituError& e) {
       throw std::runtime_error(e.what());
     }
@@ -37,25 +37,10 @@ InsituPlan plan_insitu(const CaseConfig& cfg, const InsituConfig& insitu, const 
 #endif
 }
 
-double insitu_memory_estimate(const CaseConfig& cfg, const InsituConfig& insitu, const RunOptions& opt) {
-  std::vector<std::string> names = insitu.pipelines;
-  names.insert(names.end(), opt.catalyst_scripts.begin(), opt.catalyst_scripts.end());
-  if (names.empty()) return 0;
+double insitu_memory_estimate(const InsituPlan& plan) {
+  if (plan.empty()) return 0;
   constexpr double kMiB = 1024.0 * 1024.0;
-  int rendering = 0;
-#ifdef DEBRISFLOW_WITH_CATALYST
-  const std::filesystem::path base = std::filesystem::path(cfg.source).parent_path();
-  for (const auto& n : names) {
-    try {
-      rendering += catalyst::renders(catalyst::resolve_pipeline(n, DEBRISFLOW_PIPELINES_DIR, base)) ? 1 : 0;
-    } catch (const std::exception&) {
-      ++rendering;
-    }
-  }
-#else
-  rendering = static_cast<int>(names.size());
-#endif
-  return 300 * kMiB + (rendering > 0 ? 190 * kMiB + 40 * kMiB * (rendering - 1) : 0);
+  return 300 * kMiB + (plan.renders() ? 190 * kMiB + 40 * kMiB * (plan.rendering - 1) : 0);
 }
 
 #ifdef DEBRISFLOW_WITH_CATALYST
@@ -101,7 +86,7 @@ InsituRun start_insitu(const InsituPlan& plan, const InsituConfig& insitu, const
   InsituRun run;
   if (plan.empty()) return run;
 #ifdef DEBRISFLOW_WITH_CATALYST
-  if (plan.renders && !display_available() && insitu.start_xvfb) display.start();
+  if (plan.renders() && !display_available() && insitu.start_xvfb) display.start();
   catalyst::SinkArgs args;
   for (const auto& s : plan.scripts) {
     catalyst::Pipeline p;

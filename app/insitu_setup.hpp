@@ -18,7 +18,8 @@ namespace df::app {
 
 struct InsituPlan {
   std::vector<std::string> scripts;  // resolved absolute paths
-  bool renders = false;
+  int rendering = 0;                 // how many of them render
+  bool renders() const { return rendering > 0; }
   Trigger trigger;
   bool empty() const { return scripts.empty(); }
 };
@@ -30,9 +31,8 @@ InsituPlan plan_insitu(const CaseConfig& cfg, const InsituConfig& insitu, const 
 // What the case's pipelines add to the run's memory: ParaView's Python (300 MiB, measured
 // with the extracts pipeline alone) and, when some pipeline renders, Mesa's software
 // renderer (190 MiB for the first rendering pipeline, 40 MiB for each further one;
-// docs/running.md). Pipelines that cannot be found count as rendering (plan_insitu
-// reports them).
-double insitu_memory_estimate(const CaseConfig& cfg, const InsituConfig& insitu, const RunOptions& opt);
+// docs/running.md).
+double insitu_memory_estimate(const InsituPlan& plan);
 
 struct InsituRun {
   std::unique_ptr<OutputSink> sink;  // null when no pipeline runs

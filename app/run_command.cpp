@@ -52,15 +52,21 @@ struct Start {
   std::filesystem::path dir;
   std::optional<double> resume_time;
   std::vector<std::string> notes;
+  InsituPlan insitu_plan;
   RunEstimate estimate;
   double start_rss = 0;  // the process's resident set when the estimate was made
 };
 
-// The particles and memory the case asks for, refused before anything is built when
-// they do not fit (a mistaken dp).
-void estimate_and_check(const RunOptions& opt, Start& s) {
+// The pipelines (a missing script stops here), then the particles and memory the case
+// asks for, refused before anything is built when they do not fit (a mistaken dp).
+void plan_and_check(const RunOptions& opt, Start& s) {
+  try {
+    s.insitu_plan = plan_insitu(s.cfg, s.settings.insitu, opt);
+  } catch (const std::runtime_error& e) {
+    throw CaseError(e.what());
+  }
   s.estimate = estimate_run(s.cfg, s.settings.output.vtk);
-  s.estimate.insitu = insitu_memory_estimate(s.cfg, s.settings.insitu, opt);
+  s.estimate.insitu = insitu_memory_estimate(s.insitu_plan);
   s.start_rss = resident_memory();
   check_memory(s.cfg, s.estimate, opt.max_memory);
   s.notes.push_back(describe(s.estimate));
@@ -72,7 +78,7 @@ int start_fresh(const RunOptions& opt, Start& s) {
     RunCase rc = read_run_case_file(opt.case_file, opt.overrides);
     s.cfg = std::move(rc.cfg);
     s.settings = std::move(rc.settings);
-    estimate_and_check(opt, s);
+    plan_and_check(opt, s);
     s.solver = make_solver(s.cfg);  // builds the particles: geometry errors surface here
   } catch (const CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -93,7 +99,7 @@ int start_resumed(const RunOptions& opt, Start& s) {
     RunCase rc = read_run_case_text(s.source.text, (s.dir / "case.yaml").string(), s.source.overrides);
     s.cfg = std::move(rc.cfg);
     s.settings = std::move(rc.settings);
-    estimate_and_check(opt, s);
+    plan_and_check(opt, s);
     s.solver = make_solver(s.cfg);
     s.solver->restore_state(r.checkpoint.state);
     s.resume_time = s.solver->time();
@@ -117,9 +123,8 @@ int run_case(const RunOptions& opt) {
   const AppSettings& settings = st.settings;
   Solver& solver = *st.solver;
 
-  InsituPlan insitu_plan;
+  const InsituPlan& insitu_plan = st.insitu_plan;  // made with the estimate, before any output
   try {
-    insitu_plan = plan_insitu(cfg, settings.insitu, opt);  // a missing pipeline script stops here, before any output
     if (!opt.restart) {
       prepare_run_directory(st.dir, opt.force);
       write_run_case(st.dir, st.source);
