@@ -97,9 +97,13 @@ void Simulation<D>::evaluate_rates() {
   });
   if (cfg_.numerics.boundary == BoundaryModel::Extrapolated) {
     // boundary particles take the pressure of the fluid around them, and the density
-    // that goes with it
+    // that goes with it; so does a static bed with a Coulomb surface (walls.slip:
+    // coulomb) where something moves near it: the friction's normal stress is the load
+    const bool bed_walls = friction_.on;
     for_each_particle(P_.size(), [&](std::size_t i) {
-      if (P_.phase[i] != Phase::Boundary) return;
+      const bool wall = P_.phase[i] == Phase::Boundary ||
+                        (bed_walls && P_.phase[i] == Phase::SedimentStatic && P_.active[i]);
+      if (!wall) return;
       const Tait& eos = materials_[P_.material[i]].eos;
       P_.p[i] = P_.active[i] ? wall_pressure(i, P_, nlist_, kernel_, gravity_) : 0.0;
       P_.rho[i] = eos.density(P_.p[i]);
@@ -158,8 +162,12 @@ void Simulation<D>::compute_rheology() {
 // Continuity with density diffusion, and the momentum equation (physics/force_pass.hpp).
 template <int D>
 void Simulation<D>::compute_forces() {
-  force_pass(P_, nlist_, kernel_, materials_, {&cfg_.numerics, viscoplastic_, eta2_, friction_}, gravity_,
-             grid_.domain());
+  ForceSettings<D> set{&cfg_.numerics, viscoplastic_, eta2_, friction_};
+  if (stress_erosion()) {
+    bed_force_.resize(P_.size());
+    set.bed_force = &bed_force_;
+  }
+  force_pass(P_, nlist_, kernel_, materials_, set, gravity_, grid_.domain());
 }
 
 // Variable time step (2.5): dt = Co min(min_i sqrt(h/|f_i|), h/(c_s0 + max signal), h^2/nu_max)
@@ -211,8 +219,9 @@ void Simulation<D>::symplectic_correct(Real dt) {
   df::symplectic_correct(P_, materials_, grid_.domain(), dt);
 }
 
-// Phase change (section 3.1): a static bed particle that yields becomes mobile; a
-// mobile one at rest and no longer yielded becomes static again.
+// Phase change (section 3.1): a static bed particle that yields (or that its column's
+// stress fails, phase_change.criterion: stress) becomes mobile; a mobile one at rest and
+// no longer yielded becomes static again.
 template <int D>
 void Simulation<D>::change_phase() {
   if (!viscoplastic_) return;
@@ -220,9 +229,21 @@ void Simulation<D>::change_phase() {
   const Real dt = info_.dt;
   std::vector<std::uint8_t>& changed = phase_changed_;  // 1 mobilised, 2 deposited
   changed.assign(P_.size(), 0);
+  // with the stress criterion a static particle fails by its column's stress
+  // (physics/erosion_by_stress.hpp), a mobile one deposits by its rheology as before
+  const bool by_stress = stress_erosion();
+  if (by_stress)
+    erosion_.fail(P_, materials_, bed_, bed_force_, gravity_, cfg_.dp, dt, cfg_.phase_change.failure_time,
+                  P_.at_rest, failed_);
   for_each_particle(P_.size(), [&](std::size_t i) {
     const Phase now = P_.phase[i];
-    const Phase next = rule.next(now, P_.yielded[i], P_.v[i].squaredNorm(), dt, P_.at_rest[i]);
+    Phase next;
+    if (by_stress && now == Phase::SedimentStatic) {  // at_rest: the time overloaded, kept by fail()
+      next = failed_[i] ? Phase::SedimentMobile : now;
+      if (failed_[i]) P_.at_rest[i] = 0;
+    } else {
+      next = rule.next(now, P_.yielded[i], P_.v[i].squaredNorm(), dt, P_.at_rest[i]);
+    }
     if (next == now) return;
     P_.phase[i] = next;
     P_.v[i].setZero();  // static particles hold still; mobile ones start from rest

@@ -10,6 +10,7 @@
 #include "core/particles.hpp"
 #include "diagnostics/bed_grid.hpp"
 #include "physics/basal_friction.hpp"
+#include "physics/erosion_by_stress.hpp"
 #include "physics/material.hpp"
 #include "physics/pore_pressure_pass.hpp"
 #include "run/solver.hpp"
@@ -90,6 +91,12 @@ class Simulation final : public Solver {
   bool viscous_walls_ = false;  // physical viscosity: walls need their no-slip velocity
   bool pore_pressure_ = false;  // some material's pore pressure evolves
   std::vector<Real> depth_;     // scratch: the flow depth of each column (pore pressure)
+  ErosionByStress<D> erosion_;  // phase_change.criterion: stress
+  std::vector<Vec<D>> bed_force_;         // scratch: the force each particle puts on the static bed
+  std::vector<std::uint8_t> failed_;      // scratch: static particles their column's stress fails
+  bool stress_erosion() const {
+    return cfg_.phase_change.enabled && cfg_.phase_change.criterion == ErosionCriterion::Stress && bed_.cells() > 0;
+  }
   std::vector<std::string> notes_;
 
   StepCounters counters_;

@@ -104,7 +104,8 @@ struct NumericsConfig {
 // How moving particles meet the walls (boundary particles): no-slip (the walls show the
 // mirrored velocity in the viscous terms), or Coulomb friction on a free-slip wall,
 // tau_b = (1 - lambda) sigma_n tan(phi_bed) against the slip, independent of dp (docs/model.md,
-// "Walls"). Static bed sediment is not a wall here: its strength is its rheology.
+// "Walls"). With coulomb, the static bed's surface is a Coulomb surface too, with the
+// friction angle of the material sliding over it (physics/basal_friction.hpp).
 enum class WallSlip { NoSlip, Coulomb };
 struct WallConfig {
   WallSlip slip = WallSlip::NoSlip;
@@ -119,8 +120,17 @@ struct GuardConfig {
   Real speed_factor = 10;   // speeds must stay below this times the expected maximum speed
 };
 
+// What mobilises a static bed particle (docs/model.md, "Erosion"): the paper's test on
+// its capped viscosity times its shear rate (viscosity), or the stress the flow puts on
+// its column against the bed's Drucker-Prager strength at its depth (stress).
+enum class ErosionCriterion { Viscosity, Stress };
+
 struct PhaseChangeConfig {
   bool enabled = true;
+  ErosionCriterion criterion = ErosionCriterion::Viscosity;
+  // stress: a bed particle fails when its column has been overloaded at its depth this
+  // long (s); longer than the sound's crossing time, so acoustic spikes fail nothing
+  Real failure_time = 0;
   // yielded when the equivalent stress mu_eff g reaches this fraction of tau_y (0.8:
   // the Papanastasiou factor of mu_eff has fallen to about 1/2, m g = 1.6)
   Real yield_stress_ratio = 0.8;

@@ -215,6 +215,19 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
     c.phase_change.yield_stress_ratio = pc.real("yield_stress_ratio", 0.8, Range::open_closed(0, 1));
     c.phase_change.rest_speed = pc.real("rest_speed", 0.01, Range::non_negative());
     c.phase_change.rest_time = pc.real("rest_time", 0.05, Range::non_negative());
+    c.phase_change.criterion = pc.choice<ErosionCriterion>(
+        "criterion", {{"viscosity", ErosionCriterion::Viscosity}, {"stress", ErosionCriterion::Stress}},
+        ErosionCriterion::Viscosity);
+    if (c.phase_change.criterion == ErosionCriterion::Stress) {
+      c.phase_change.failure_time = pc.real("failure_time", 0.02, Range::non_negative());
+      if (c.walls.slip != WallSlip::Coulomb)
+        pc.fail("criterion",
+                "stress needs walls.slip: coulomb (the shear the flow puts on the bed is the friction on its surface)");
+      if (pc.has("yield_stress_ratio"))
+        pc.fail("yield_stress_ratio", "only used with criterion: viscosity (stress compares the stress with the strength)");
+    } else if (pc.has("failure_time")) {
+      pc.fail("failure_time", "only used with criterion: stress");
+    }
     pc.finish();
   }
 

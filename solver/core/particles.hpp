@@ -30,7 +30,7 @@ struct Particles {
   std::vector<Vec<D>> disp;  // displacement since the start, unwrapped across periodic sides
   std::vector<std::uint8_t> material;
   std::vector<Phase> phase;
-  std::vector<Real> at_rest;       // time a mobile bed particle has been at rest, unyielded
+  std::vector<Real> at_rest;       // time a mobile bed particle has been at rest, unyielded; a static one overloaded (criterion: stress)
   std::vector<Real> release_time;  // a gate particle is removed at this time (else infinity)
   std::vector<Real> sigma_eff;     // effective pressure sigma' (evolving pore pressure; else 0)
   std::vector<Real> solid_frac;    // solid volume fraction m (evolving pore pressure; else 0)

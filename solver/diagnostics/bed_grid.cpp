@@ -57,6 +57,15 @@ int BedGrid<D>::index_of(const Vec<D>& x) const {
 }
 
 template <int D>
+int BedGrid<D>::cell_of(const Vec<D>& x) const {
+  if (cells() == 0 || x[0] < x0_ || x[0] >= x0_ + nx_ * cell_) return -1;
+  if constexpr (D == 3)
+    if (x[1] < y0_ || x[1] >= y0_ + ny_ * cell_) return -1;
+  const int k = index_of(x);
+  return std::isnan(initial_[static_cast<std::size_t>(k)]) ? -1 : k;
+}
+
+template <int D>
 BedFields BedGrid<D>::current(const Particles<D>& P) const {
   BedFields f;
   if (cells() == 0) return f;

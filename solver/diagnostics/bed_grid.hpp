@@ -43,6 +43,9 @@ class BedGrid {
 
   const std::vector<Real>& initial_height() const { return initial_; }
 
+  // The cell holding x, or -1 outside the grid or in a cell that never held sediment.
+  int cell_of(const Vec<D>& x) const;
+
   // Centre-line erosion depth profile along x (the middle row in 3-D).
   std::vector<Real> centre_line(const BedFields& f) const;
 

@@ -14,6 +14,14 @@
 // on a flat bed exactly tau_b times its area at every dp. The friction acts against the
 // particle's slip along the wall, u_t, with its direction regularised below slip_speed
 // s: u_t / sqrt(|u_t|^2 + s^2) (a particle held by friction creeps at about s).
+//
+// The static bed's surface is the same law, gathered apart (static sediment instead of
+// boundary particles), with the sliding material's own friction angle (Material::
+// surface_tan_phi; the walls' where it has none): a flow over an erodible bed shears at
+// its own base, so the traction it puts on the bed is at most (1 - lambda) sigma_n
+// tan(phi) of the flow (Iverson 2012's entrainment balance), whatever the spacing. The
+// reaction of that traction is the shear the erosion criterion loads the bed with
+// (physics/erosion_by_stress.hpp).
 #pragma once
 
 #include "config/case_config.hpp"
@@ -84,12 +92,24 @@ struct BasalFriction {
   // relative to the wall, pore-pressure ratio lambda and density rho. Zero away from walls.
   template <int D>
   Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho) const {
+    return acceleration<D>(wall, v, lambda, rho, tan_phi);
+  }
+  // The normal force of a moving particle of volume V on the wall: sigma_n times its share
+  // of the wall's area.
+  template <int D>
+  Real normal_force(const Wall<D>& wall, Real V) const {
+    if (wall.weight <= 0) return 0.0;
+    return std::max<Real>(0.0, wall.pressure / wall.weight) * wall.g.norm() * inv_phi0 * V;
+  }
+  // The same with the friction coefficient tan_phi_surface (a static bed's surface).
+  template <int D>
+  Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho, Real tan_phi_surface) const {
     const Real area = wall.g.norm();  // wall area per unit volume, times phi0
     if (area <= 0 || wall.weight <= 0) return Vec<D>::Zero();
     const Vec<D> n = -wall.g / area;  // out of the wall
     const Vec<D> slip = v - v.dot(n) * n;
     const Real sigma = wall.pressure / wall.weight;                               // sigma_n
-    const Real traction = std::max<Real>(0.0, (1.0 - lambda) * sigma) * tan_phi;  // tau_b
+    const Real traction = std::max<Real>(0.0, (1.0 - lambda) * sigma) * tan_phi_surface;  // tau_b
     return -(traction * area * inv_phi0 / rho) / std::sqrt(slip.squaredNorm() + slip_speed2) * slip;
   }
 };

@@ -41,16 +41,21 @@ inline ViscousTerm viscous_term(const NumericsConfig& num, bool viscoplastic) {
   return viscous::None{};
 }
 
+template <int D>
 struct ForceSettings {
   const NumericsConfig* numerics = nullptr;
   bool viscoplastic = false;  // some material is viscoplastic: viscous stress from mu_eff
   Real eta2 = 0;              // 0.01 h^2
   BasalFriction friction;     // walls.slip: coulomb (free-slip walls with Coulomb friction)
+  // when set (phase_change.criterion: stress), the force each moving particle puts on the
+  // static bed (zero for the others): along the bed (x, and y in 3-D) the reaction of its
+  // friction, in z the normal force sigma_n times its share of the bed's area
+  std::vector<Vec<D>>* bed_force = nullptr;
 };
 
 template <int D>
 void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
-                const std::vector<Material>& materials, const ForceSettings& set, const Vec<D>& g,
+                const std::vector<Material>& materials, const ForceSettings<D>& set, const Vec<D>& g,
                 const Domain<D>& domain) {
   const NumericsConfig& num = *set.numerics;
   const Real h = kernel.h();
@@ -96,6 +101,8 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           // walls (boundary and static bed) take no diffusion from each other, only from
           // moving particles of their material
           const bool diffuses = diff != DiffusionModel::None && ph_i != Phase::Boundary;
+          std::vector<Vec<D>>* bed_force = set.bed_force;
+          if (bed_force) (*bed_force)[i].setZero();
           if (!P.active[i] || (extrapolated && ph_i == Phase::Boundary)) {  // nothing to integrate
             P.drho[i] = 0;
             P.acc[i].setZero();
@@ -108,6 +115,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           Real drho = 0;
           Vec<D> acc = Vec<D>::Zero();
           BasalFriction::Wall<D> wall;  // the walls around i, for the basal friction
+          BasalFriction::Wall<D> bed;   // the static bed around i, the same
           Real signal = 0;
           nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
             const Phase ph_j = P.phase[j];
@@ -132,9 +140,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             const Real mu = terms::mu_ij<D>(h, v, r, r2, eta2);
             signal = std::max(signal, std::abs(mu));
             acc += terms::pressure<D>(m_j, p_i, P.p[j], inv_rho_i, inv_rho_j, grad);  // (1.2), pressure
-            const bool coulomb_wall = friction.on && ph_j == Phase::Boundary;
-            if (coulomb_wall) {
-              wall.add(V_j, grad, p_i, P.p[j]);  // a free-slip wall: its shear is the friction, below
+            const bool coulomb_wall = friction.on && !mobile_j;
+            if (coulomb_wall) {  // a free-slip wall or bed: its shear is the friction, below
+              (ph_j == Phase::Boundary ? wall : bed).add(V_j, grad, p_i, P.p[j]);
             } else if constexpr (morris) {
               // (1.2), viscous term; a wall (boundary or static bed) mirrors mu_eff and shows
               // its no-slip velocity
@@ -156,7 +164,16 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + rho_j), mu, grad);
             }
           });
-          if (friction.on && mobile_i) acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i);
+          if (friction.on && mobile_i) {
+            acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i);
+            const Real tan_bed = mi.surface_tan_phi > 0 ? mi.surface_tan_phi : friction.tan_phi;
+            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, P.lambda[i], rho_i, tan_bed);
+            acc += a_bed;
+            if (bed_force) {  // the friction's reaction along the bed, the normal force into it
+              (*bed_force)[i] = -P.mass[i] * a_bed;
+              (*bed_force)[i][D - 1] = friction.normal_force<D>(bed, P.mass[i] * inv_rho_i);
+            }
+          }
           P.drho[i] = drho;
           P.acc[i] = mobile_i ? Vec<D>(acc + g) : Vec<D>::Zero();
           P.signal[i] = signal;

@@ -6,7 +6,10 @@
 #include "physics/tait.hpp"
 #include "rheology/laws.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <type_traits>
 #include <variant>
 
 namespace df {
@@ -26,6 +29,9 @@ struct Material {
   Real lambda_max = 0.9;
   bool soften_without_debris = false;      // sediment.softening: yielding
   std::optional<PorePressureConfig> pore;  // the debris's evolving pore pressure (pore_pressure)
+  // tan of its own friction angle (Mohr-Coulomb or Drucker-Prager phi'), 0 without one: the
+  // friction it meets sliding over a static bed (walls.slip: coulomb)
+  Real surface_tan_phi = 0;
 
   bool viscoplastic() const {
     return std::visit([](const auto& f) { return std::decay_t<decltype(f)>::viscoplastic; }, flow);
@@ -40,6 +46,15 @@ struct Material {
   // The pore-pressure ratio of a bed particle at density rho and pressure p; 0 off beds.
   Real bed_lambda(Real rho, Real p) const {
     return bed ? rheology::pore_pressure_ratio(pore_pressure(rho), p, lambda_max) : 0.0;
+  }
+
+  // The share of a load increment that a bed's pore water takes (undrained loading): the
+  // small-strain limit of (3.8)'s ratio, S c_w^2 rho_w / (c_s^2 rho_0), at most lambda_max;
+  // 0 off beds (phase_change.criterion: stress; docs/model.md, "Erosion").
+  Real load_transfer() const {
+    if (!bed || saturation == 0) return 0.0;
+    const Real r = saturation * water.c0() * water.c0() * water.rho0() / (eos.c0() * eos.c0() * eos.rho0());
+    return std::min(r, lambda_max);
   }
 
   LawContext law_context(Real yield_ratio) const { return {K, yield_ratio, {bed, soften_without_debris}}; }
@@ -67,6 +82,13 @@ struct Material {
     mat.K = rho0 * c.nu;
     mat.mu_max = std::visit([](const auto& f) { return f.cap(); }, c.flow);
     mat.pore = c.pore_pressure;
+    std::visit(
+        [&](const auto& y) {
+          using Y = std::decay_t<decltype(y)>;
+          if constexpr (std::is_same_v<Y, MohrCoulomb> || std::is_same_v<Y, DruckerPrager>)
+            mat.surface_tan_phi = std::tan(y.phi);
+        },
+        c.yield);
     if (c.sediment) {
       mat.bed = true;
       mat.saturation = c.sediment->saturation;

@@ -20,8 +20,8 @@ namespace df {
 // Every non-boundary particle. Static sediment is evaluated too: its shear rate decides
 // whether it yields (section 3.1). A particle with no moving neighbour (not active) goes
 // through the same laws with zero shear rate. With `free_slip_walls` (walls.slip:
-// coulomb) the boundary particles add nothing to a moving particle's velocity gradient:
-// the bed's shear is its friction (physics/basal_friction.hpp).
+// coulomb) the walls and the static bed add nothing to a moving particle's velocity
+// gradient: their shear is the friction (physics/basal_friction.hpp).
 template <int D>
 void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
                    const std::vector<Material>& materials, Real yield_ratio, bool free_slip_walls = false) {
@@ -49,7 +49,7 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
               const VelocityGradient<D> grad_u =
                   velocity_gradient(i, P, nlist, kernel, [&](std::size_t j) -> const Vec<D>& {
                     if (!mobile || moves(P.phase[j])) return P.v[j];
-                    return free_slip_walls && P.phase[j] == Phase::Boundary ? P.v[i] : P.v_wall[j];
+                    return free_slip_walls ? P.v[i] : P.v_wall[j];
                   });
               S = terms::deviatoric_strain_rate<D>(grad_u.L);
               in.shear_rate = terms::equivalent_shear_rate<D>(S, grad_u.L.trace());

@@ -1,0 +1,132 @@
+// Erosion decided by stress (phase_change.criterion: stress, physics/erosion_by_stress.hpp)
+// against the infinite-slope balance computed by hand from each case's inputs:
+// Counted: the bed particles mobilised over the run (some redeposit later).
+// - a bed loaded by debris at rest holds where its shear at the base is below its
+//   Drucker-Prager strength and fails where it is above (cases/loaded_bed_slope_2d.yaml),
+//   bare beds too (cases/static_bed_slope_2d.yaml: phi = 40 holds, 25 fails);
+// - a wet bed under debris at rest fails to the depth d* where the shear reaches the
+//   strength on the effective stress (cases/bed_failure_depth_2d.yaml), within 1.5 dp;
+// - none of it moves when the flow laws' cap mu_max is doubled.
+#include "rheology/formulas.hpp"
+#include "sim_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace df {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const double g_t = 5.0525, g_n = 8.4088;  // the cases' gravity along and into the bed
+
+struct Outcome {
+  std::size_t mobile = 0;  // bed particles mobilised (static -> mobile) over the run
+  double dp = 0;
+  std::size_t row = 0;  // bed particles per row
+};
+
+Outcome run(const std::string& file, const std::vector<std::string>& overrides, double t_end) {
+  const CaseConfig cfg = test::load_case(test::source_path(file), overrides);
+  Simulation<2> sim(cfg);
+  Outcome o;
+  test::run_until(sim, t_end, [&](const Simulation<2>& s) { o.mobile += s.last_step().mobilised; });
+  o.dp = cfg.dp;
+  const Particles<2>& P = sim.particles();
+  double lo = 1e9;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (is_sediment(P.phase[i])) lo = std::min(lo, P.x0[i][1]);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_sediment(P.phase[i])) continue;
+    if (std::abs(P.x0[i][1] - lo) < 1e-9) ++o.row;
+  }
+  return o;
+}
+
+// tau / strength at depth d below the bed's top under debris h_d thick (equal densities,
+// dry bed): g_t (h_d + d) / (a g_n (h_d + d) + k / rho).
+double dry_ratio(double phi_deg, double cohesion, double h_d, double d) {
+  const auto dp = rheology::drucker_prager(phi_deg * kDeg, cohesion);
+  const double rho = 1650;
+  return g_t * rho * (h_d + d) / (dp.a * g_n * rho * (h_d + d) + dp.k);
+}
+
+TEST(ErosionByStress, LoadedBedHoldsOrFailsAsItsStrengthSays) {
+  const char* file = "cases/loaded_bed_slope_2d.yaml";
+  const double H = 0.12, base = H - 0.005;  // the bed and its deepest particle's depth
+  struct Load {
+    double h_d;
+    double ratio;
+  };
+  for (const Load& l : {Load{0.05, dry_ratio(15, 725, 0.05, base)}, Load{0.30, dry_ratio(15, 725, 0.30, base)}}) {
+    const std::string top = "geometry.2.box.max=[0.2," + std::to_string(H + l.h_d) + "]";
+    const Outcome o = run(file, {top}, 0.1);
+    std::printf("debris %.2f m: shear / strength at the base %.3f, %zu of %zu bed particles mobile\n", l.h_d,
+                l.ratio, o.mobile, 12 * o.row);
+    if (l.ratio < 1)
+      EXPECT_EQ(o.mobile, 0u) << "a bed loaded below its strength must hold";
+    else
+      EXPECT_EQ(o.mobile, 12 * o.row) << "above its strength at every depth, the whole bed fails";
+  }
+  // the light load is below the strength, the heavy one above (the test covers both sides)
+  EXPECT_LT(dry_ratio(15, 725, 0.05, base), 0.9);
+  EXPECT_GT(dry_ratio(15, 725, 0.30, base), 1.1);
+}
+
+TEST(ErosionByStress, BareBedHoldsOnlyWhereItsFrictionExceedsTheSlope) {
+  // with no debris the ratio is g_t / (a g_n) (c = 1 Pa): 0.636 at phi = 40, 1.06 at 25
+  for (double phi : {40.0, 25.0}) {
+    const double ratio = dry_ratio(phi, 1, 0, 0.115);
+    const Outcome o = run("cases/static_bed_slope_2d.yaml",
+                          {"walls.slip=coulomb", "walls.friction_angle=40", "numerics.boundary=extrapolated",
+                           "phase_change.criterion=stress", "materials.bed.yield.phi=" + std::to_string(phi)},
+                          0.3);
+    std::printf("bare bed, phi = %.0f: ratio at the base %.3f, %zu of %zu mobile\n", phi, ratio, o.mobile, 12 * o.row);
+    if (ratio < 1)
+      EXPECT_EQ(o.mobile, 0u);
+    else
+      EXPECT_EQ(o.mobile, 12 * o.row);
+  }
+}
+
+// d* for the wet bed of cases/bed_failure_depth_2d.yaml: phi' = 40, k = 0, equal densities,
+// B = S rho_w / rho_0 (the pore water has the bed's sound speed).
+double failure_depth(double h_d, double S) {
+  const double a = rheology::drucker_prager(40 * kDeg, 0).a;
+  const double B = S * 1000.0 / 1650.0;
+  return std::max(0.0, h_d * (g_t - a * (1 - B) * g_n) / (a * g_n - g_t));
+}
+
+TEST(ErosionByStress, WetBedFailsToTheDepthTheBalanceGives) {
+  const char* file = "cases/bed_failure_depth_2d.yaml";
+  struct Load {
+    double h_d, S;
+  };
+  for (const Load& l : {Load{0.15, 1.0}, Load{0.30, 1.0}, Load{0.15, 0.5}}) {
+    const std::vector<std::string> set = {"geometry.2.box.max=[0.2," + std::to_string(0.3 + l.h_d) + "]",
+                                          "materials.bed.sediment.saturation=" + std::to_string(l.S)};
+    const Outcome o = run(file, set, 0.1);
+    const double depth = static_cast<double>(o.mobile) / static_cast<double>(o.row) * o.dp;
+    const double expected = failure_depth(l.h_d, l.S);
+    std::printf("debris %.2f m, S = %.1f: failed to %.3f m, the balance says %.4f m\n", l.h_d, l.S, depth, expected);
+    EXPECT_NEAR(depth, expected, 1.5 * o.dp);
+  }
+  EXPECT_NEAR(failure_depth(0.15, 1.0), 0.0998, 1e-4);  // the case file's comment
+  EXPECT_EQ(failure_depth(0.15, 0.5), 0.0);             // B = 0.303 < 1 - tan31 / a = 0.364
+}
+
+TEST(ErosionByStress, DoublingMuMaxChangesNothing) {
+  const char* file = "cases/bed_failure_depth_2d.yaml";
+  const Outcome base = run(file, {}, 0.1);
+  const Outcome doubled = run(file, {"materials.debris.mu_max=20000", "materials.bed.mu_max=2000"}, 0.1);
+  std::printf("mobile bed particles: %zu, with mu_max doubled %zu\n", base.mobile, doubled.mobile);
+  EXPECT_GT(base.mobile, 0u);
+  EXPECT_LE(std::abs(static_cast<long>(base.mobile) - static_cast<long>(doubled.mobile)), static_cast<long>(base.row))
+      << "the failed depth moved by more than one particle layer";
+}
+
+}  // namespace
+}  // namespace df
