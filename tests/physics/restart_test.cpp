@@ -61,6 +61,12 @@ TEST(Restart, BitwiseEquivalentCoulombBedAndEvolvingPorePressure) {
                    "materials.debris.pore_pressure.column=0.5"},
                   400);
 }
+TEST(Restart, BitwiseEquivalentErosionByStress) {
+  // the checkpoint (step 300, t = 0.02 s) falls while the bed's top is overloaded but has
+  // not yet failed: the overload clocks are carried over, and the failure comes after
+  restart_matches("cases/bed_failure_depth_2d.yaml", {"materials.debris.mu_max=1000", "phase_change.failure_time=0.02"},
+                  600);
+}
 TEST(Restart, BitwiseEquivalentViscoplasticWetBed) {
   // symplectic steps, rheology, softening and the phase change (its rest clocks too)
   restart_matches("cases/bed_strip_entrainment_2d.yaml", {"materials.bed.sediment.saturation=1"}, 3000);
