@@ -8,6 +8,7 @@
 #include "physics/operators.hpp"
 #include "physics/phase_change.hpp"
 #include "physics/rheology_pass.hpp"
+#include "physics/segregation_pass.hpp"
 #include "state/guard.hpp"
 #include "state/output_view.hpp"
 #include "yaml/case_error.hpp"
@@ -47,6 +48,7 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
     c_max_ = std::max(c_max_, m.eos.c0());
     viscoplastic_ = viscoplastic_ || m.viscoplastic();
     pore_pressure_ = pore_pressure_ || m.pore.has_value();
+    segregation_ = segregation_ || (m.pore && m.pore->segregation > 0);
   }
   viscous_walls_ = viscoplastic_ || cfg.numerics.viscosity == ViscosityModel::Laminar;
   for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
@@ -82,6 +84,7 @@ void Simulation<D>::step() {
   const bool removed = remove_escaped();          // particles that left the domain
   update_pressure();                              // Tait (1.4) for the new densities
   if (pore_pressure_) pore_pressure_pass(P_, materials_, grid_.domain(), cfg_.dp, info_.dt, depth_);  // sigma', m
+  if (segregation_) segregation_pass(P_, nlist_, kernel_, materials_, info_.dt, scratch_rate_);  // chi
   if (removed || nlist_.stale(P_.x)) rebuild_neighbours();  // Verlet lists, cell sort
   counters_.time += info_.dt;
   ++counters_.steps;

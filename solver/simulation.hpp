@@ -90,7 +90,9 @@ class Simulation final : public Solver {
   bool viscoplastic_ = false;   // some material is viscoplastic: viscous stress from mu_eff
   bool viscous_walls_ = false;  // physical viscosity: walls need their no-slip velocity
   bool pore_pressure_ = false;  // some material's pore pressure evolves
+  bool segregation_ = false;    // and segregates (pore_pressure.segregation > 0)
   std::vector<Real> depth_;     // scratch: the flow depth of each column (pore pressure)
+  std::vector<Real> scratch_rate_;  // scratch: dchi/dt (segregation)
   ErosionByStress<D> erosion_;  // phase_change.criterion: stress
   std::vector<Vec<D>> bed_force_;         // scratch: the force each particle puts on the static bed
   std::vector<std::uint8_t> failed_;      // scratch: static particles their column's stress fails

@@ -86,6 +86,10 @@ void read_pore_pressure(YamlMap& mat, MaterialConfig& m) {
   c.reference_stress = s.real("reference_stress", c.reference_stress, Range::positive());
   c.grain_size = s.real("grain_size", c.grain_size, Range::positive());
   c.column = s.real("column", c.column, Range::positive());
+  c.segregation = s.real("segregation", c.segregation, Range::between(0, 1));
+  c.coarse_fraction = s.real("coarse_fraction", c.coarse_fraction, Range::open(0, 1));
+  c.coarse_permeability_decades =
+      s.real("coarse_permeability_decades", c.coarse_permeability_decades, Range::non_negative());
   s.finish();
   m.pore_pressure = c;
 }

@@ -34,6 +34,7 @@ struct Particles {
   std::vector<Real> release_time;  // a gate particle is removed at this time (else infinity)
   std::vector<Real> sigma_eff;     // effective pressure sigma' (evolving pore pressure; else 0)
   std::vector<Real> solid_frac;    // solid volume fraction m (evolving pore pressure; else 0)
+  std::vector<Real> coarse;        // coarse-grain fraction chi (pore pressure with segregation; else 0)
 
   // ---- derived every step -------------------------------------------------------
   std::vector<Real> p;                // pressure, Tait EOS (1.4)
@@ -98,6 +99,7 @@ struct Particles {
     release_time.push_back(std::numeric_limits<Real>::infinity());
     sigma_eff.push_back(0);
     solid_frac.push_back(0);
+    coarse.push_back(0);
   }
 
   // Sizes the derived fields to the particle count; new entries are zero.
@@ -138,6 +140,7 @@ struct Particles {
     f("release_time", self.release_time);
     f("sigma_eff", self.sigma_eff);
     f("solid_frac", self.solid_frac);
+    f("coarse", self.coarse);
   }
 
   // reusable buffers for permute(), one per element type

@@ -55,7 +55,7 @@ void pore_pressure_pass(Particles<D>& P, const std::vector<Material>& materials,
       if (P.material[i] != k || !moves(P.phase[i])) return;
       const Real h = std::max(depth[cols.of(P.x[i])], dp);
       const Real p = std::max<Real>(P.p[i], 0.0);
-      const pore::Rates r = pore::rates(c, P.sigma_eff[i], P.solid_frac[i], p, P.rho[i], P.v[i].norm(), h);
+      const pore::Rates r = pore::rates(c, P.sigma_eff[i], P.solid_frac[i], p, P.rho[i], P.v[i].norm(), h, P.coarse[i]);
       // only sigma' >= 0 is held: a dip of p (noise, the free surface) must not cut it for
       // good; the ratio 1 - sigma'/p is clamped to [0, 1] where it is used
       P.sigma_eff[i] = std::max<Real>(P.sigma_eff[i] + dt * r.sigma, 0.0);
@@ -73,6 +73,7 @@ void initial_pore_pressure(Particles<D>& P, const std::vector<Material>& materia
     if (!m.pore || P.phase[i] == Phase::Boundary) continue;
     P.sigma_eff[i] = pore::drained(*m.pore, P.p[i], P.rho[i]);
     P.solid_frac[i] = m.pore->solid_fraction;
+    P.coarse[i] = m.pore->segregation > 0 ? m.pore->coarse_fraction : 0.0;
   }
 }
 

@@ -37,6 +37,12 @@ struct PorePressureConfig {
   Real reference_stress = 1000;         // sigma_0 (Pa)
   Real grain_size = 0.001;              // delta (m), the grain-collision length
   Real column = 0.5;                    // width (m) of the columns that measure the flow depth h
+  // grain-size segregation (off at 0): beta of the coarse grains' flux beta chi (1 - chi) u
+  // relative to the mixture, chi their initial fraction, and the permeability's factor
+  // 10^(decades (chi - chi_0)) (docs/model.md, "Segregation")
+  Real segregation = 0;       // beta, in [0, 1]: 0 plug flow, 1 simple shear
+  Real coarse_fraction = 0.5; // chi_0
+  Real coarse_permeability_decades = 4;
 };
 
 namespace pore {
@@ -46,8 +52,17 @@ struct Rates {
   Real m = 0;      // dm/dt (1/s)
 };
 
-inline Real drained(const PorePressureConfig& c, Real p, Real rho) {
-  return (1.0 - c.fluid_density / rho) * std::max<Real>(p, 0.0);
+// The share of a parcel's pores that its pore fluid fills: 1, or with segregation its
+// fines' share against the start's, (1 - chi)/(1 - chi_0) at most 1 (the fluid travels
+// with the fines; a parcel of coarse grains only is an unsaturated framework).
+inline Real saturation(const PorePressureConfig& c, Real chi) {
+  if (c.segregation <= 0) return 1.0;
+  return std::clamp<Real>((1.0 - chi) / (1.0 - c.coarse_fraction), 0.0, 1.0);
+}
+
+// sigma' of a parcel whose pore fluid is hydrostatic: (1 - s rho_f / rho) p.
+inline Real drained(const PorePressureConfig& c, Real p, Real rho, Real chi = 0) {
+  return (1.0 - saturation(c, chi) * c.fluid_density / rho) * std::max<Real>(p, 0.0);
 }
 
 inline Real compressibility(const PorePressureConfig& c, Real m, Real sigma) {
@@ -60,7 +75,12 @@ inline Real tan_psi(const PorePressureConfig& c, Real m, Real sigma, Real gdot) 
   return m - c.critical_solid_fraction / (1.0 + std::sqrt(N));
 }
 
-inline Real permeability(const PorePressureConfig& c, Real m) { return c.permeability * std::exp((0.6 - m) / 0.04); }
+// k(m), times 10^(decades (chi - chi_0)) with segregation (a coarse-rich mixture drains faster)
+inline Real permeability(const PorePressureConfig& c, Real m, Real chi = 0) {
+  const Real k = c.permeability * std::exp((0.6 - m) / 0.04);
+  if (c.segregation <= 0) return k;
+  return k * std::pow(10.0, c.coarse_permeability_decades * (chi - c.coarse_fraction));
+}
 
 inline Real drainage_time(const PorePressureConfig& c, Real h, Real alpha, Real k) {
   constexpr Real pi2 = std::numbers::pi_v<Real> * std::numbers::pi_v<Real>;
@@ -68,12 +88,12 @@ inline Real drainage_time(const PorePressureConfig& c, Real h, Real alpha, Real 
 }
 
 // The rates of a particle with effective pressure sigma, solid fraction m, pressure p,
-// density rho, speed relative to the bed u, in a flow h deep.
-inline Rates rates(const PorePressureConfig& c, Real sigma, Real m, Real p, Real rho, Real u, Real h) {
+// density rho, speed relative to the bed u, in a flow h deep, coarse fraction chi.
+inline Rates rates(const PorePressureConfig& c, Real sigma, Real m, Real p, Real rho, Real u, Real h, Real chi = 0) {
   const Real alpha = compressibility(c, m, sigma);
   const Real gdot = 2.0 * u / h;
-  const Real T = drainage_time(c, h, alpha, permeability(c, m));
-  const Real drain = (drained(c, p, rho) - sigma) / T;
+  const Real T = drainage_time(c, h, alpha, permeability(c, m, chi));
+  const Real drain = (drained(c, p, rho, chi) - sigma) / T;
   Rates r;
   r.sigma = (gdot > 0 ? gdot * tan_psi(c, m, sigma, gdot) / alpha : 0.0) + drain;
   r.m = m * alpha * drain;

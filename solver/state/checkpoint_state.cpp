@@ -40,8 +40,10 @@ const RawArray& required_array(const SolverState& s, const std::string& name) {
 }
 
 // Arrays added after the format's first version, absent from older checkpoints: they
-// are 0 for every case that does not use them (the evolving pore pressure's sigma', m).
-bool optional_array(const std::string& name) { return name == "sigma_eff" || name == "solid_frac"; }
+// are 0 for every case that does not use them (the evolving pore pressure's sigma', m, chi).
+bool optional_array(const std::string& name) {
+  return name == "sigma_eff" || name == "solid_frac" || name == "coarse";
+}
 
 }  // namespace
 

@@ -47,6 +47,11 @@ StateView output_view(const OutputSources<D>& in) {
   add("mu_eff", FieldType::Float64, 1, P.mu_eff.data());
   add("tau_y", FieldType::Float64, 1, P.tau_y.data());
   add("shear_rate", FieldType::Float64, 1, P.shear_rate.data());
+  for (const Material& m : in.materials)
+    if (m.pore && m.pore->segregation > 0) {  // the coarse fraction, where it evolves
+      add("coarse", FieldType::Float64, 1, P.coarse.data());
+      break;
+    }
   return s;
 }
 

@@ -39,5 +39,57 @@ TEST(PorePressure, ReleasedDebrisStartsHydrostatic) {
   EXPECT_NEAR(mean_debris_lambda(sim2.particles()), 0.95, 1e-12);
 }
 
+// Segregation (pore_pressure.segregation, physics/segregation_pass.hpp) on the gate
+// release at dp 0.2 to 3 s: the coarse grains are carried to the front and leave the
+// tail, their amount sum m chi is kept (to round-off), chi stays in [0, 1]; without
+// segregation chi is not carried at all.
+TEST(PorePressure, SegregationCarriesCoarseGrainsToTheFront) {
+  const std::vector<std::string> set = {"dp=0.2", "materials.debris.yield.pore_pressure_ratio=0",
+                                        "materials.debris.pore_pressure.column=0.5",
+                                        "materials.debris.pore_pressure.segregation=1", "walls.slip=coulomb",
+                                        "walls.friction_angle=40.7"};
+  const CaseConfig cfg = test::load_case(test::source_path("cases/usgs_gate_release.yaml"), set);
+  Simulation<2> sim(cfg);
+  const auto coarse = [&] {
+    double sum = 0;
+    const Particles<2>& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == Phase::Fluid) sum += P.mass[i] * P.coarse[i];
+    return sum;
+  };
+  const double start = coarse();
+  test::run_until(sim, 3.0);
+  ASSERT_EQ(sim.removed_count(), 0u);
+  const Particles<2>& P = sim.particles();
+  double front = -1e9, back = 1e9;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == Phase::Fluid) {
+      front = std::max(front, P.x[i][0]);
+      back = std::min(back, P.x[i][0]);
+      ASSERT_GE(P.coarse[i], 0.0);
+      ASSERT_LE(P.coarse[i], 1.0);
+    }
+  double head = 0, tail = 0;
+  int nh = 0, nt = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != Phase::Fluid) continue;
+    if (P.x[i][0] > front - 2.0) head += P.coarse[i], ++nh;
+    if (P.x[i][0] < back + 0.25 * (front - back)) tail += P.coarse[i], ++nt;
+  }
+  head /= nh;
+  tail /= nt;
+  std::printf("front at %.1f m: chi in its last 2 m %.3f, in the rear quarter %.3f (start 0.5); sum m chi %.9g -> %.9g\n",
+              front, head, tail, start, coarse());
+  EXPECT_NEAR(coarse(), start, 1e-9 * start);
+  EXPECT_GT(head, 0.8);
+  EXPECT_LT(tail, 0.45);
+
+  // without segregation the coarse fraction is not carried
+  const CaseConfig off = test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2"});
+  Simulation<2> sim0(off);
+  for (int k = 0; k < 10; ++k) sim0.step();
+  for (std::size_t i = 0; i < sim0.particles().size(); ++i) ASSERT_EQ(sim0.particles().coarse[i], 0.0);
+}
+
 }  // namespace
 }  // namespace df

@@ -51,5 +51,26 @@ TEST(PorePressure, RatioIsTheFluidsShareOfThePressure) {
   EXPECT_DOUBLE_EQ(pore::ratio(10.0, 0.0), 0.0);
 }
 
+TEST(PorePressure, CoarseFrontDrainsFasterAndToLess) {
+  // with segregation: k times 10^(4 (chi - 0.5)) (D-Claw's form), and the pore fluid fills
+  // (1 - chi)/(1 - chi_0) of the pores, at most all
+  PorePressureConfig c = sgm;
+  c.segregation = 1;
+  const double m = 0.6;
+  EXPECT_DOUBLE_EQ(pore::permeability(c, m, 0.5), 2.5e-11);
+  EXPECT_NEAR(pore::permeability(c, m, 1.0), 2.5e-9, 1e-20);
+  EXPECT_NEAR(pore::permeability(c, m, 0.25), 2.5e-12, 1e-22);
+  EXPECT_DOUBLE_EQ(pore::saturation(c, 0.5), 1.0);
+  EXPECT_DOUBLE_EQ(pore::saturation(c, 0.2), 1.0);
+  EXPECT_DOUBLE_EQ(pore::saturation(c, 0.75), 0.5);
+  EXPECT_DOUBLE_EQ(pore::saturation(c, 1.0), 0.0);
+  const double p = 2000, rho = 2076;
+  EXPECT_DOUBLE_EQ(pore::drained(c, p, rho, 1.0), p);  // all coarse: no pore fluid to carry weight
+  EXPECT_DOUBLE_EQ(pore::drained(c, p, rho, 0.5), pore::drained(sgm, p, rho));
+  // off (segregation 0) chi changes nothing
+  EXPECT_DOUBLE_EQ(pore::permeability(sgm, m, 1.0), 2.5e-11);
+  EXPECT_DOUBLE_EQ(pore::drained(sgm, p, rho, 1.0), (1 - 1100 / rho) * p);
+}
+
 }  // namespace
 }  // namespace df
