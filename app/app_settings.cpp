@@ -32,11 +32,11 @@ AppSettings read_settings(const YAML::Node& doc, const YamlSource& src, const Ca
     if (in.has("every") && ic.every == 0) in.fail("every", "must be > 0");
     if (in.has("every_steps") && ic.every_steps == 0) in.fail("every_steps", "must be > 0");
     const auto size = in.pair("image_size", std::array<Real, 2>{1280, 480});
-    for (int a = 0; a < 2; ++a) {  // the maps' layouts (titles, legends, axes) need 320 x 160
-      const Real least = a == 0 ? 320 : 160;
-      if (size[a] < least || size[a] > 8192 || size[a] != std::floor(size[a]))
+    for (std::size_t k = 0; k < 2; ++k) {  // the maps' layouts (titles, legends, axes) need 320 x 160
+      const Real least = k == 0 ? 320 : 160;
+      if (size[k] < least || size[k] > 8192 || size[k] != std::floor(size[k]))
         in.fail("image_size", "expected [width, height] in whole pixels, at least [320, 160], at most 8192");
-      ic.image_size[static_cast<std::size_t>(a)] = static_cast<int>(size[a]);
+      ic.image_size[k] = static_cast<int>(size[k]);
     }
     ic.output = in.text("output", std::string("insitu"));
     if (ic.output.empty() || ic.output.find("..") != std::string::npos || ic.output[0] == '/')

@@ -55,10 +55,10 @@ void restart_matches(const std::string& case_file, const std::vector<std::string
 TEST(Restart, BitwiseEquivalentVerletDamBreak) { restart_matches("cases/dam_break_2d.yaml", {"dp=0.0073"}, 1200); }
 
 TEST(Restart, BitwiseEquivalentCoulombBedAndEvolvingPorePressure) {
-  // the gate release's first steps: gates, Coulomb walls, sigma' and m carried over
+  // the gate release's first steps: gates, Coulomb walls, sigma', m and chi carried over
   restart_matches("cases/usgs_gate_release.yaml",
                   {"walls.slip=coulomb", "walls.friction_angle=40.7", "materials.debris.yield.pore_pressure_ratio=0",
-                   "materials.debris.pore_pressure.column=0.5"},
+                   "materials.debris.pore_pressure.column=0.5", "materials.debris.pore_pressure.segregation=1"},
                   400);
 }
 TEST(Restart, BitwiseEquivalentErosionByStress) {
