@@ -84,8 +84,8 @@ void Simulation<D>::step() {
   const bool removed = remove_escaped();          // particles that left the domain
   update_pressure();                              // Tait (1.4) for the new densities
   if (pore_pressure_) pore_pressure_pass(P_, materials_, grid_.domain(), cfg_.dp, info_.dt, depth_);  // sigma', m
-  if (segregation_) segregation_pass(P_, nlist_, kernel_, materials_, info_.dt, scratch_rate_);  // chi
   if (removed || nlist_.stale(P_.x)) rebuild_neighbours();  // Verlet lists, cell sort
+  if (segregation_) segregation_pass(P_, nlist_, kernel_, materials_, info_.dt, scratch_rate_);  // chi (needs the lists)
   counters_.time += info_.dt;
   ++counters_.steps;
 }
@@ -108,7 +108,9 @@ void Simulation<D>::evaluate_rates() {
                         (bed_walls && P_.phase[i] == Phase::SedimentStatic && P_.active[i]);
       if (!wall) return;
       const Tait& eos = materials_[P_.material[i]].eos;
-      P_.p[i] = P_.active[i] ? wall_pressure(i, P_, nlist_, kernel_, gravity_) : 0.0;
+      // a static bed particle with nothing moving within its support keeps its own
+      const Real fallback = P_.phase[i] == Phase::Boundary ? 0.0 : P_.p[i];
+      P_.p[i] = P_.active[i] ? wall_pressure(i, P_, nlist_, kernel_, gravity_, fallback) : 0.0;
       P_.rho[i] = eos.density(P_.p[i]);
       P_.inv_rho[i] = 1.0 / P_.rho[i];
     });
@@ -244,6 +246,9 @@ void Simulation<D>::change_phase() {
     if (by_stress && now == Phase::SedimentStatic) {  // at_rest: the time overloaded, kept by fail()
       next = failed_[i] ? Phase::SedimentMobile : now;
       if (failed_[i]) P_.at_rest[i] = 0;
+    } else if (by_stress && now == Phase::SedimentMobile && bed_.cell_of(P_.x[i]) < 0) {
+      next = now;  // no deposit where no column can judge it again (it would stay for good)
+      P_.at_rest[i] = 0;
     } else {
       next = rule.next(now, P_.yielded[i], P_.v[i].squaredNorm(), dt, P_.at_rest[i]);
     }

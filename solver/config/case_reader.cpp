@@ -223,8 +223,6 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
       if (c.walls.slip != WallSlip::Coulomb)
         pc.fail("criterion",
                 "stress needs walls.slip: coulomb (the shear the flow puts on the bed is the friction on its surface)");
-      if (pc.has("yield_stress_ratio"))
-        pc.fail("yield_stress_ratio", "only used with criterion: viscosity (stress compares the stress with the strength)");
     } else if (pc.has("failure_time")) {
       pc.fail("failure_time", "only used with criterion: stress");
     }

@@ -66,6 +66,13 @@ int BedGrid<D>::cell_of(const Vec<D>& x) const {
 }
 
 template <int D>
+Real BedGrid<D>::footprint(int k) const {
+  const auto c = static_cast<std::size_t>(k);
+  const Real thickness = initial_[c] - base_[c];
+  return thickness > 0 ? initial_count_[c] * std::pow(dp_, D) / thickness : 0.0;
+}
+
+template <int D>
 BedFields BedGrid<D>::current(const Particles<D>& P) const {
   BedFields f;
   if (cells() == 0) return f;

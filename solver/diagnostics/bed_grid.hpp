@@ -45,6 +45,9 @@ class BedGrid {
 
   // The cell holding x, or -1 outside the grid or in a cell that never held sediment.
   int cell_of(const Vec<D>& x) const;
+  // The bed's initial footprint in cell k (m^2 in 3-D, m in 2-D): its initial volume over
+  // its initial thickness, less than the cell's where the bed ends inside it.
+  Real footprint(int k) const;
 
   // Centre-line erosion depth profile along x (the middle row in 3-D).
   std::vector<Real> centre_line(const BedFields& f) const;

@@ -7,7 +7,8 @@
 //                                          bed_force; physics/basal_friction.hpp)
 //   sigma(d) = N / A + rho_b g_n d       N: the normal force of the same particles on it
 //                                          (the normal stress the friction was computed with)
-// with A the column's area, rho_b the bed's density, g_t and g_n gravity along and into
+// with A the column's bed area (BedGrid::footprint: less than the cell's where the bed
+// ends inside it), rho_b the bed's density, g_t and g_n gravity along and into
 // the bed. The pressure of the flow on the bed's particles is left out of T: on a flat bed
 // its tangential part is the lattice's bumps (it grows with dp and, at dp 0.1 in the
 // flume, failed a dry bed under the front that no stress balance fails). The bed's pore water takes the share B (Material::load_transfer) of the load
@@ -42,8 +43,8 @@ class ErosionByStress {
  public:
   // out[i] = 1 for each static bed particle that fails in this step of dt; `overloaded`
   // is each particle's time overloaded (Particles::at_rest of a static particle), updated.
-  // `grid` gives the columns (diagnostics/bed_grid.hpp's BedGrid: cells(), cell(),
-  // cell_of(x), initial_height()).
+  // `grid` gives the columns (diagnostics/bed_grid.hpp's BedGrid: cells(), cell_of(x),
+  // footprint(k), initial_height()).
   template <class Columns>
   void fail(const Particles<D>& P, const std::vector<Material>& materials, const Columns& grid,
             const std::vector<Vec<D>>& bed_force, const Vec<D>& g, Real dp, Real dt, Real failure_time,
@@ -67,7 +68,6 @@ class ErosionByStress {
       if (ph == Phase::SedimentStatic) top_[c] = std::max(top_[c], P.x[i][D - 1] + 0.5 * dp);
       force_[c] += bed_force[i];
     }
-    const Real area = D == 3 ? grid.cell() * grid.cell() : grid.cell();
     const std::vector<Real>& z0 = grid.initial_height();
     // pass 1: the deepest failing depth of each column; pass 2: what lies above it
     for (int pass = 0; pass < 2; ++pass) {
@@ -82,6 +82,7 @@ class ErosionByStress {
           if (over && overloaded[i] >= failure_time) fails_[c] = 1;
           continue;
         }
+        const Real area = grid.footprint(cell_[i]);  // the column's bed area
         const Material& m = materials[P.material[i]];
         const Real rho_b = m.eos.rho0();
         const Real sigma = force_[c][D - 1] / area + rho_b * g_n * d;

@@ -42,10 +42,10 @@ VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, cons
 
 // Pressure of a wall particle extrapolated from the moving particles around it (Adami,
 // Hu & Adams 2012, fixed wall): sum_f W_wf [p_f + rho_f g . (x_w - x_f)] / sum_f W_wf,
-// not below zero (a wall never pulls fluid in); zero where no moving particle is near.
+// not below zero (a wall never pulls fluid in); `none` where no moving particle is near.
 template <int D, class Neighbours>
 Real wall_pressure(std::size_t i, const Particles<D>& P, const Neighbours& grid, const WendlandC2<D>& kernel,
-                   const Vec<D>& g) {
+                   const Vec<D>& g, Real none = 0) {
   Real sum = 0, weight = 0;
   grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
     if (!moves(P.phase[j])) return;
@@ -53,7 +53,7 @@ Real wall_pressure(std::size_t i, const Particles<D>& P, const Neighbours& grid,
     sum += w * (P.p[j] + P.rho[j] * g.dot(r));  // r = x_w - x_f
     weight += w;
   });
-  return weight > 0 ? std::max(sum / weight, Real{0}) : Real{0};
+  return weight > 0 ? std::max(sum / weight, Real{0}) : none;
 }
 
 // No-slip velocity of a wall particle for the viscous terms (Adami, Hu & Adams 2012):

@@ -1,12 +1,13 @@
 // Erosion decided by stress (phase_change.criterion: stress, physics/erosion_by_stress.hpp)
 // against the infinite-slope balance computed by hand from each case's inputs:
-// Counted: the bed particles mobilised over the run (some redeposit later).
+// Counted: the bed particles that have been mobilised at some time (some redeposit later).
 // - a bed loaded by debris at rest holds where its shear at the base is below its
 //   Drucker-Prager strength and fails where it is above (cases/loaded_bed_slope_2d.yaml),
 //   bare beds too (cases/static_bed_slope_2d.yaml: phi = 40 holds, 25 fails);
 // - a wet bed under debris at rest fails to the depth d* where the shear reaches the
 //   strength on the effective stress (cases/bed_failure_depth_2d.yaml), within 1.5 dp;
-// - none of it moves when the flow laws' cap mu_max is doubled.
+// - the failed depth moves by less than one particle layer when the flow laws' cap
+//   mu_max is doubled (measured: not at all).
 #include "rheology/formulas.hpp"
 #include "sim_support.hpp"
 
@@ -14,6 +15,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,7 +26,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const double g_t = 5.0525, g_n = 8.4088;  // the cases' gravity along and into the bed
 
 struct Outcome {
-  std::size_t mobile = 0;  // bed particles mobilised (static -> mobile) over the run
+  std::size_t mobile = 0;  // bed particles mobilised (static -> mobile) at some time in the run
   double dp = 0;
   std::size_t row = 0;  // bed particles per row
 };
@@ -33,7 +35,14 @@ Outcome run(const std::string& file, const std::vector<std::string>& overrides, 
   const CaseConfig cfg = test::load_case(test::source_path(file), overrides);
   Simulation<2> sim(cfg);
   Outcome o;
-  test::run_until(sim, t_end, [&](const Simulation<2>& s) { o.mobile += s.last_step().mobilised; });
+  std::set<std::uint32_t> mobilised;  // the bed particles that have been mobile (ids)
+  test::run_until(sim, t_end, [&](const Simulation<2>& s) {
+    if (s.last_step().mobilised == 0) return;
+    const Particles<2>& P = s.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == Phase::SedimentMobile) mobilised.insert(P.id[i]);
+  });
+  o.mobile = mobilised.size();
   o.dp = cfg.dp;
   const Particles<2>& P = sim.particles();
   double lo = 1e9;
