@@ -80,14 +80,19 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
     };
     const Sum basal = reduce_sum<Sum>(n, Sum{}, [&](std::size_t i) {
       if (moves(P.phase[i]) || !in_window(P.x[i])) return Sum{};
-      Real lambda_sum = 0;
+      // the pore pressure each flowing neighbour puts at the wall: the wall's pressure less
+      // its effective pressure sigma' where its pore pressure evolves (linear in the smooth
+      // sigma': lambda_j = 1 - sigma'/p_j with the particle's noisy p_j is biased low),
+      // else its ratio lambda times the wall's pressure
+      Real pore_sum = 0;
       int touching = 0;
       nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real) {
         if (!flowing(j)) return;
-        lambda_sum += P.lambda[j];
+        pore_sum +=
+            mats[P.material[j]].pore ? std::max<Real>(P.p[i] - P.sigma_eff[j], 0.0) : P.p[i] * P.lambda[j];
         ++touching;
       });
-      return touching > 0 ? Sum{P.p[i], P.p[i] * lambda_sum / touching, 1} : Sum{};
+      return touching > 0 ? Sum{P.p[i], pore_sum / touching, 1} : Sum{};
     });
     add(gauge_name("h", xg).c_str(), volume / area);
     add(gauge_name("sigma", xg).c_str(), basal.count > 0 ? basal.p / basal.count : 0.0);

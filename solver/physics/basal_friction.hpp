@@ -101,15 +101,22 @@ struct BasalFriction {
     if (wall.weight <= 0) return 0.0;
     return std::max<Real>(0.0, wall.pressure / wall.weight) * wall.g.norm() * inv_phi0 * V;
   }
-  // The same with the friction coefficient tan_phi_surface (a static bed's surface).
+  // The same with the friction coefficient tan_phi_surface (a static bed's surface) and,
+  // where the particle's pore pressure evolves, its effective pressure sigma_eff >= 0 in
+  // place of (1 - lambda) sigma_n: the grains' share of the wall's normal stress is
+  // min(sigma', sigma_n), linear in the smooth sigma' (lambda = 1 - sigma'/p with the
+  // particle's noisy p would bias it). sigma_eff < 0: use lambda.
   template <int D>
-  Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho, Real tan_phi_surface) const {
+  Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho, Real tan_phi_surface,
+                      Real sigma_eff = -1) const {
     const Real area = wall.g.norm();  // wall area per unit volume, times phi0
     if (area <= 0 || wall.weight <= 0) return Vec<D>::Zero();
     const Vec<D> n = -wall.g / area;  // out of the wall
     const Vec<D> slip = v - v.dot(n) * n;
     const Real sigma = wall.pressure / wall.weight;                               // sigma_n
-    const Real traction = std::max<Real>(0.0, (1.0 - lambda) * sigma) * tan_phi_surface;  // tau_b
+    const Real effective = sigma_eff >= 0 ? std::clamp<Real>(sigma_eff, 0.0, std::max<Real>(sigma, 0.0))
+                                          : std::max<Real>(0.0, (1.0 - lambda) * sigma);
+    const Real traction = effective * tan_phi_surface;  // tau_b
     return -(traction * area * inv_phi0 / rho) / std::sqrt(slip.squaredNorm() + slip_speed2) * slip;
   }
 };

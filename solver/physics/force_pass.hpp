@@ -165,9 +165,10 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             }
           });
           if (friction.on && mobile_i) {
-            acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i);
+            const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
+            acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i, friction.tan_phi, sigma_eff);
             const Real tan_bed = mi.surface_tan_phi > 0 ? mi.surface_tan_phi : friction.tan_phi;
-            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, P.lambda[i], rho_i, tan_bed);
+            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, P.lambda[i], rho_i, tan_bed, sigma_eff);
             acc += a_bed;
             if (bed_force) {  // the friction's reaction along the bed, the normal force into it
               (*bed_force)[i] = -P.mass[i] * a_bed;
