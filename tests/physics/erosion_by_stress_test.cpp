@@ -127,6 +127,22 @@ TEST(ErosionByStress, WetBedFailsToTheDepthTheBalanceGives) {
   EXPECT_EQ(failure_depth(0.15, 0.5), 0.0);             // B = 0.303 < 1 - tan31 / a = 0.364
 }
 
+TEST(ErosionByStress, WetBedFailsToTheSameDepthIn3D) {
+  // cases/bed_failure_depth_3d.yaml: the 2-D case's bed and load, periodic along x and y,
+  // dp 0.02 (12 x 12 particles a layer)
+  const CaseConfig cfg = test::load_case(test::source_path("cases/bed_failure_depth_3d.yaml"));
+  Simulation<3> sim(cfg);
+  std::set<std::uint32_t> mobilised;
+  test::run_until(sim, cfg.time.end, [&](const Simulation<3>& s) {
+    if (s.last_step().mobilised == 0) return;
+    for (std::size_t i = 0; i < s.particles().size(); ++i)
+      if (s.particles().phase[i] == Phase::SedimentMobile) mobilised.insert(s.particles().id[i]);
+  });
+  const double depth = static_cast<double>(mobilised.size()) / 144.0 * cfg.dp;
+  std::printf("3-D: failed to %.3f m, the balance says %.4f m\n", depth, failure_depth(0.15, 1.0));
+  EXPECT_NEAR(depth, failure_depth(0.15, 1.0), 1.5 * cfg.dp);
+}
+
 TEST(ErosionByStress, DoublingMuMaxChangesNothing) {
   const char* file = "cases/bed_failure_depth_2d.yaml";
   const Outcome base = run(file, {}, 0.1);
