@@ -10,7 +10,7 @@
 
 namespace df::app {
 
-InsituPlan plan_insitu(const CaseConfig& cfg, const InsituConfig& insitu, const RunOptions& opt) {
+InsituPlan plan_insitu([[maybe_unused]] const CaseConfig& cfg, const InsituConfig& insitu, const RunOptions& opt) {
   InsituPlan plan;
   std::vector<std::string> names = insitu.pipelines;
   names.insert(names.end(), opt.catalyst_scripts.begin(), opt.catalyst_scripts.end());

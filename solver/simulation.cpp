@@ -48,7 +48,7 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
     c_max_ = std::max(c_max_, m.eos.c0());
     viscoplastic_ = viscoplastic_ || m.viscoplastic();
     pore_pressure_ = pore_pressure_ || m.pore.has_value();
-    segregation_ = segregation_ || (m.pore && m.pore->segregation > 0);
+    segregation_ = segregation_ || m.segregates();
   }
   viscous_walls_ = viscoplastic_ || cfg.numerics.viscosity == ViscosityModel::Laminar;
   for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
@@ -242,16 +242,11 @@ void Simulation<D>::change_phase() {
                   P_.at_rest, failed_);
   for_each_particle(P_.size(), [&](std::size_t i) {
     const Phase now = P_.phase[i];
-    Phase next;
-    if (by_stress && now == Phase::SedimentStatic) {  // at_rest: the time overloaded, kept by fail()
-      next = failed_[i] ? Phase::SedimentMobile : now;
-      if (failed_[i]) P_.at_rest[i] = 0;
-    } else if (by_stress && now == Phase::SedimentMobile && bed_.cell_of(P_.x[i]) < 0) {
-      next = now;  // no deposit where no column can judge it again (it would stay for good)
-      P_.at_rest[i] = 0;
-    } else {
-      next = rule.next(now, P_.yielded[i], P_.v[i].squaredNorm(), dt, P_.at_rest[i]);
-    }
+    // by stress: a static particle yields when its column fails it; a mobile one outside
+    // every column counts as yielded (no deposit where nothing could fail it again)
+    bool yielded = P_.yielded[i];
+    if (by_stress) yielded = now == Phase::SedimentStatic ? failed_[i] != 0 : yielded || !erosion_.judged(i);
+    const Phase next = rule.next(now, yielded, P_.v[i].squaredNorm(), dt, P_.at_rest[i]);
     if (next == now) return;
     P_.phase[i] = next;
     P_.v[i].setZero();  // static particles hold still; mobile ones start from rest

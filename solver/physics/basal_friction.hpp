@@ -88,34 +88,35 @@ struct BasalFriction {
     }
   };
 
-  // The friction's acceleration of a moving particle with its wall sums, velocity v
-  // relative to the wall, pore-pressure ratio lambda and density rho. Zero away from walls.
+  // sigma_n, the normal stress on the wall under the particle, not below 0.
   template <int D>
-  Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho) const {
-    return acceleration<D>(wall, v, lambda, rho, tan_phi);
+  static Real normal_stress(const Wall<D>& wall) {
+    return wall.weight > 0 ? std::max<Real>(0.0, wall.pressure / wall.weight) : 0.0;
   }
+
   // The normal force of a moving particle of volume V on the wall: sigma_n times its share
   // of the wall's area.
   template <int D>
   Real normal_force(const Wall<D>& wall, Real V) const {
-    if (wall.weight <= 0) return 0.0;
-    return std::max<Real>(0.0, wall.pressure / wall.weight) * wall.g.norm() * inv_phi0 * V;
+    return normal_stress(wall) * wall.g.norm() * inv_phi0 * V;
   }
-  // The same with the friction coefficient tan_phi_surface (a static bed's surface) and,
-  // where the particle's pore pressure evolves, its effective pressure sigma_eff >= 0 in
-  // place of (1 - lambda) sigma_n: the grains' share of the wall's normal stress is
-  // min(sigma', sigma_n), linear in the smooth sigma' (lambda = 1 - sigma'/p with the
-  // particle's noisy p would bias it). sigma_eff < 0: use lambda.
+
+  // The friction's acceleration of a moving particle with its wall sums, velocity v
+  // relative to the wall, pore-pressure ratio lambda, density rho and friction coefficient
+  // tan_phi_surface (the walls' tan_phi, or a static bed's surface). Where the particle's
+  // pore pressure evolves, its effective pressure sigma_eff >= 0 stands in for (1 - lambda)
+  // sigma_n: the grains' share of the wall's normal stress is min(sigma', sigma_n), linear
+  // in the smooth sigma' (lambda = 1 - sigma'/p with the particle's noisy p would bias it).
+  // sigma_eff < 0: use lambda. Zero away from walls.
   template <int D>
   Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho, Real tan_phi_surface,
-                      Real sigma_eff = -1) const {
+                      Real sigma_eff) const {
     const Real area = wall.g.norm();  // wall area per unit volume, times phi0
     if (area <= 0 || wall.weight <= 0) return Vec<D>::Zero();
     const Vec<D> n = -wall.g / area;  // out of the wall
     const Vec<D> slip = v - v.dot(n) * n;
-    const Real sigma = wall.pressure / wall.weight;                               // sigma_n
-    const Real effective = sigma_eff >= 0 ? std::clamp<Real>(sigma_eff, 0.0, std::max<Real>(sigma, 0.0))
-                                          : std::max<Real>(0.0, (1.0 - lambda) * sigma);
+    const Real sigma = normal_stress(wall);  // sigma_n
+    const Real effective = sigma_eff >= 0 ? std::min(sigma_eff, sigma) : (1.0 - lambda) * sigma;
     const Real traction = effective * tan_phi_surface;  // tau_b
     return -(traction * area * inv_phi0 / rho) / std::sqrt(slip.squaredNorm() + slip_speed2) * slip;
   }

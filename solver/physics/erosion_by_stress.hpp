@@ -69,35 +69,36 @@ class ErosionByStress {
       force_[c] += bed_force[i];
     }
     const std::vector<Real>& z0 = grid.initial_height();
-    // pass 1: the deepest failing depth of each column; pass 2: what lies above it
-    for (int pass = 0; pass < 2; ++pass) {
-      for (std::size_t i = 0; i < P.size(); ++i) {
-        if (P.phase[i] != Phase::SedimentStatic || cell_[i] < 0) continue;
-        const auto c = static_cast<std::size_t>(cell_[i]);
-        const Real d = top_[c] - P.x[i][D - 1];
-        if (pass == 1) {
-          const bool over = d <= deepest_[c];
-          overloaded[i] = over ? overloaded[i] + dt : 0;
-          out[i] = over ? 1 : 0;
-          if (over && overloaded[i] >= failure_time) fails_[c] = 1;
-          continue;
-        }
-        const Real area = grid.footprint(cell_[i]);  // the column's bed area
-        const Material& m = materials[P.material[i]];
-        const Real rho_b = m.eos.rho0();
-        const Real sigma = force_[c][D - 1] / area + rho_b * g_n * d;
-        const Real sigma0 = rho_b * g_n * std::max<Real>(z0[c] - P.x[i][D - 1], 0.0);
-        const Real p_w = m.load_transfer() * std::max<Real>(sigma - sigma0, 0.0);
-        Vec<D> shear = force_[c] / area + rho_b * d * g_t;
-        shear[D - 1] = 0;
-        const Real tau = shear.norm();
-        const Real strength = m.yield_stress(sigma - p_w, 0.0, false);
-        if (tau > strength) deepest_[c] = std::max(deepest_[c], d);
-      }
+    // the deepest failing depth of each column
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.phase[i] != Phase::SedimentStatic || cell_[i] < 0) continue;
+      const auto c = static_cast<std::size_t>(cell_[i]);
+      const Real d = top_[c] - P.x[i][D - 1];
+      const Real area = grid.footprint(cell_[i]);  // the column's bed area
+      const Material& m = materials[P.material[i]];
+      const Real rho_b = m.eos.rho0();
+      const Real sigma = force_[c][D - 1] / area + rho_b * g_n * d;
+      const Real sigma0 = rho_b * g_n * std::max<Real>(z0[c] - P.x[i][D - 1], 0.0);
+      const Real p_w = m.load_transfer() * std::max<Real>(sigma - sigma0, 0.0);
+      Vec<D> shear = force_[c] / area + rho_b * d * g_t;
+      shear[D - 1] = 0;
+      if (shear.norm() > m.yield_stress(sigma - p_w, 0.0, false)) deepest_[c] = std::max(deepest_[c], d);
+    }
+    // the overload clocks of what lies above it, and the columns that fail
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.phase[i] != Phase::SedimentStatic || cell_[i] < 0) continue;
+      const auto c = static_cast<std::size_t>(cell_[i]);
+      const bool over = top_[c] - P.x[i][D - 1] <= deepest_[c];
+      overloaded[i] = over ? overloaded[i] + dt : 0;
+      out[i] = over ? 1 : 0;
+      if (over && overloaded[i] >= failure_time) fails_[c] = 1;
     }
     for (std::size_t i = 0; i < P.size(); ++i)
       if (out[i] && !fails_[static_cast<std::size_t>(cell_[i])]) out[i] = 0;
   }
+
+  // Whether particle i (of the last fail()) lies in one of the bed's columns.
+  bool judged(std::size_t i) const { return cell_[i] >= 0; }
 
  private:
   std::vector<Real> top_, deepest_;

@@ -7,7 +7,6 @@
 #include "rheology/laws.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -32,6 +31,8 @@ struct Material {
   // tan of its own friction angle (Mohr-Coulomb or Drucker-Prager phi'), 0 without one: the
   // friction it meets sliding over a static bed (walls.slip: coulomb)
   Real surface_tan_phi = 0;
+
+  bool segregates() const { return pore && pore->segregation > 0; }  // pore_pressure.segregation
 
   bool viscoplastic() const {
     return std::visit([](const auto& f) { return std::decay_t<decltype(f)>::viscoplastic; }, flow);
@@ -82,13 +83,7 @@ struct Material {
     mat.K = rho0 * c.nu;
     mat.mu_max = std::visit([](const auto& f) { return f.cap(); }, c.flow);
     mat.pore = c.pore_pressure;
-    std::visit(
-        [&](const auto& y) {
-          using Y = std::decay_t<decltype(y)>;
-          if constexpr (std::is_same_v<Y, MohrCoulomb> || std::is_same_v<Y, DruckerPrager>)
-            mat.surface_tan_phi = std::tan(y.phi);
-        },
-        c.yield);
+    mat.surface_tan_phi = std::visit([](const auto& y) { return y.tan_friction(); }, c.yield);
     if (c.sediment) {
       mat.bed = true;
       mat.saturation = c.sediment->saturation;

@@ -39,7 +39,7 @@ void segregation_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wend
   rate.assign(n, 0.0);
   const auto beta_of = [&](std::size_t i) -> Real {
     const Material& m = materials[P.material[i]];
-    return moves(P.phase[i]) && m.pore ? m.pore->segregation : 0.0;
+    return moves(P.phase[i]) && m.segregates() ? m.pore->segregation : 0.0;
   };
   for_each_particle(n, [&](std::size_t i) {
     const Real beta = beta_of(i);

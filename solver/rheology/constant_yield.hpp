@@ -10,6 +10,7 @@ struct ConstantYield {
 
   Real stress(Real /*p*/, Real /*lambda*/, bool /*soften*/) const { return tau_y; }
   Real lambda(Real bed_lambda, Real /*pore_ratio*/) const { return bed_lambda; }
+  Real tan_friction() const { return 0.0; }  // none
 };
 
 }  // namespace df

@@ -5,6 +5,7 @@
 #include "core/types.hpp"
 #include "rheology/formulas.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace df {
@@ -29,6 +30,7 @@ struct DruckerPrager {
     return rheology::drucker_prager_yield(p, unsoftened);
   }
   Real lambda(Real bed_lambda, Real /*pore_ratio*/) const { return bed_lambda; }
+  Real tan_friction() const { return std::tan(phi); }  // tan(phi'), unsoftened
 };
 
 }  // namespace df

@@ -4,7 +4,8 @@
 // material's pair of laws once and calls evaluate() for each of its particles, so the
 // laws are fixed at compile time inside the loop.
 //
-// A new law: its header here (a struct with the members of its neighbours), one line in
+// A new law: its header here (a struct with the members of its neighbours: stress,
+// lambda, tan_friction), one line in
 // the variant below, its block in config/case_reader.cpp (read_yield or read_flow), a test.
 #pragma once
 

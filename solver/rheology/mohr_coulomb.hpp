@@ -32,6 +32,7 @@ struct MohrCoulomb {
   }
   // the particle's own ratio when its pore pressure evolves (pore_ratio >= 0), else the constant
   Real lambda(Real /*bed_lambda*/, Real pore_ratio) const { return pore_ratio >= 0 ? pore_ratio : pore_support; }
+  Real tan_friction() const { return tan_phi; }
 };
 
 }  // namespace df

@@ -2,6 +2,7 @@
 
 #include "diagnostics/flow_diagnostics.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <utility>
 
@@ -47,11 +48,8 @@ StateView output_view(const OutputSources<D>& in) {
   add("mu_eff", FieldType::Float64, 1, P.mu_eff.data());
   add("tau_y", FieldType::Float64, 1, P.tau_y.data());
   add("shear_rate", FieldType::Float64, 1, P.shear_rate.data());
-  for (const Material& m : in.materials)
-    if (m.pore && m.pore->segregation > 0) {  // the coarse fraction, where it evolves
-      add("coarse", FieldType::Float64, 1, P.coarse.data());
-      break;
-    }
+  if (std::any_of(in.materials.begin(), in.materials.end(), [](const Material& m) { return m.segregates(); }))
+    add("coarse", FieldType::Float64, 1, P.coarse.data());  // the coarse fraction, where it evolves
   return s;
 }
 

@@ -31,27 +31,26 @@ struct Outcome {
   std::size_t row = 0;  // bed particles per row
 };
 
+template <int D = 2>
 Outcome run(const std::string& file, const std::vector<std::string>& overrides, double t_end) {
   const CaseConfig cfg = test::load_case(test::source_path(file), overrides);
-  Simulation<2> sim(cfg);
+  Simulation<D> sim(cfg);
   Outcome o;
   std::set<std::uint32_t> mobilised;  // the bed particles that have been mobile (ids)
-  test::run_until(sim, t_end, [&](const Simulation<2>& s) {
+  test::run_until(sim, t_end, [&](const Simulation<D>& s) {
     if (s.last_step().mobilised == 0) return;
-    const Particles<2>& P = s.particles();
+    const Particles<D>& P = s.particles();
     for (std::size_t i = 0; i < P.size(); ++i)
       if (P.phase[i] == Phase::SedimentMobile) mobilised.insert(P.id[i]);
   });
   o.mobile = mobilised.size();
   o.dp = cfg.dp;
-  const Particles<2>& P = sim.particles();
+  const Particles<D>& P = sim.particles();
   double lo = 1e9;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (is_sediment(P.phase[i])) lo = std::min(lo, P.x0[i][1]);
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!is_sediment(P.phase[i])) continue;
-    if (std::abs(P.x0[i][1] - lo) < 1e-9) ++o.row;
-  }
+    if (is_sediment(P.phase[i])) lo = std::min(lo, P.x0[i][D - 1]);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (is_sediment(P.phase[i]) && std::abs(P.x0[i][D - 1] - lo) < 1e-9) ++o.row;
   return o;
 }
 
@@ -130,17 +129,12 @@ TEST(ErosionByStress, WetBedFailsToTheDepthTheBalanceGives) {
 TEST(ErosionByStress, WetBedFailsToTheSameDepthIn3D) {
   // cases/bed_failure_depth_3d.yaml: the 2-D case's bed and load, periodic along x and y,
   // dp 0.02 (12 x 12 particles a layer)
-  const CaseConfig cfg = test::load_case(test::source_path("cases/bed_failure_depth_3d.yaml"));
-  Simulation<3> sim(cfg);
-  std::set<std::uint32_t> mobilised;
-  test::run_until(sim, cfg.time.end, [&](const Simulation<3>& s) {
-    if (s.last_step().mobilised == 0) return;
-    for (std::size_t i = 0; i < s.particles().size(); ++i)
-      if (s.particles().phase[i] == Phase::SedimentMobile) mobilised.insert(s.particles().id[i]);
-  });
-  const double depth = static_cast<double>(mobilised.size()) / 144.0 * cfg.dp;
-  std::printf("3-D: failed to %.3f m, the balance says %.4f m\n", depth, failure_depth(0.15, 1.0));
-  EXPECT_NEAR(depth, failure_depth(0.15, 1.0), 1.5 * cfg.dp);
+  const Outcome o = run<3>("cases/bed_failure_depth_3d.yaml", {}, 0.07);
+  const double depth = static_cast<double>(o.mobile) / static_cast<double>(o.row) * o.dp;
+  std::printf("3-D: failed to %.3f m (%zu particles a layer), the balance says %.4f m\n", depth, o.row,
+              failure_depth(0.15, 1.0));
+  EXPECT_EQ(o.row, 144u);
+  EXPECT_NEAR(depth, failure_depth(0.15, 1.0), 1.5 * o.dp);
 }
 
 TEST(ErosionByStress, DoublingMuMaxChangesNothing) {
