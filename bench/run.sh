@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Benchmarks (figures, not tests): dam breaks at fixed sizes, at 1 and 2 threads, the
-# multi-phase case at the sizes of the 40k (2-D) and 50k (3-D) dam breaks, and the 3-D
+# multi-phase case at the sizes of the 40k (2-D) and 50k (3-D) dam breaks (symplectic,
+# with the dam breaks on the same scheme beside them for the ratio), and the 3-D
 # USGS gate release (cases/usgs_gate_release.yaml, dp = 0.1 m, its first 200 steps). Each
 # configuration runs REPEATS times, interleaved, and the median is reported (wall-clock
 # on shared machines varies by tens of percent between runs).
@@ -14,28 +15,30 @@ bin="$build/bench/debrisflow-bench"
 repeats="${REPEATS:-3}"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem/{print $2}') GiB"
 echo "build: $build, $repeats repeats each, median shown"
-# case:dp:steps -- dp chosen for about 10k, 40k, 160k particles (2-D) and 50k, 200k, 1M
-# (3-D), fluid + boundary
+# case:dp:steps[:symplectic] -- dp chosen for about 10k, 40k, 160k particles (2-D) and 50k,
+# 200k, 1M (3-D), fluid + boundary; the dam breaks use Verlet unless the spec says
+# symplectic (the multi-phase cases are symplectic in their files)
+sym=("dam_break_2d_bench:0.00222:200:symplectic" "dam_break_3d_bench:0.0165:50:symplectic"
+     "multiphase_2d_bench:0.00235:200" "multiphase_3d_bench:0.0172:50")
 runs=(
   "dam_break_2d_bench:0.0047:400" "dam_break_2d_bench:0.00222:400" "dam_break_2d_bench:0.0011:200"
   "dam_break_3d_bench:0.0165:100" "dam_break_3d_bench:0.0093:60" "dam_break_3d_bench:0.005:20"
-  "multiphase_2d_bench:0.00235:400" "multiphase_3d_bench:0.0172:100"
-  "usgs_gate_release_3d:0.1:200"
+  "${sym[@]}" "usgs_gate_release_3d:0.1:200"
 )
 if [ "${QUICK:-0}" = 1 ]; then
-  runs=("dam_break_2d_bench:0.0047:400" "dam_break_2d_bench:0.00222:400" "dam_break_3d_bench:0.0165:100"
-        "multiphase_2d_bench:0.00235:400" "multiphase_3d_bench:0.0172:100")
+  runs=("dam_break_2d_bench:0.0047:400" "dam_break_2d_bench:0.00222:400" "dam_break_3d_bench:0.0165:100" "${sym[@]}")
 fi
 log=$(mktemp)
 for r in $(seq "$repeats"); do
   for spec in "${runs[@]}"; do
-    IFS=: read -r name dp steps <<<"$spec"
+    IFS=: read -r name dp steps scheme <<<"$spec"
     case_file="bench/cases/$name.yaml" extra=()
+    [ -n "$scheme" ] && extra=(--set numerics.integrator="$scheme")
     if [ "$name" = usgs_gate_release_3d ]; then  # the flume case itself, in 3-D
       case_file=cases/usgs_gate_release.yaml extra=(--set dimension=3)
     fi
     for t in 1 2; do
-      "$bin" "$case_file" --threads "$t" --steps "$steps" --set dp="$dp" "${extra[@]}" >>"$log"
+      echo "scheme=${scheme:-file} $("$bin" "$case_file" --threads "$t" --steps "$steps" --set dp="$dp" "${extra[@]}")" >>"$log"
     done
   done
 done
@@ -44,16 +47,17 @@ import re, sys, statistics
 rows = {}
 for line in open(sys.argv[1]):
     f = dict(re.findall(r'(\w[\w-]*)=\s*([0-9.e+-]+)', line))
-    name = line.split()[0]
+    scheme, name = line.split()[:2]
+    name += ' (symplectic)' if scheme == 'scheme=symplectic' or name.startswith('multiphase') else ''
     key = (name, f['dp'], f['threads'])
     rate = float(re.search(r'([0-9.]+) Mparticle-steps/s', line).group(1))
     peak = float(re.search(r'peak=\s*([0-9.]+) MiB', line).group(1))
     rows.setdefault(key, {'n': int(float(f['particles'])), 'steps': f['steps'], 'rates': [], 'peak': peak})
     rows[key]['rates'].append(rate)
-print(f"{'case':22} {'dp':>8} {'thr':>3} {'particles':>9} {'steps':>5} {'Mp-steps/s':>10} {'us/p-step':>9} {'spread':>7} {'MiB':>7} {'B/part':>6}")
+print(f"{'case':35} {'dp':>8} {'thr':>3} {'particles':>9} {'steps':>5} {'Mp-steps/s':>10} {'us/p-step':>9} {'spread':>7} {'MiB':>7} {'B/part':>6}")
 for (name, dp, t), r in rows.items():
     m = statistics.median(r['rates'])
     spread = (max(r['rates']) - min(r['rates'])) / m
-    print(f"{name:22} {dp:>8} {t:>3} {r['n']:>9} {r['steps']:>5} {m:>10.3f} {1/m:>9.3f} {100*spread:>6.0f}% {r['peak']:>7.1f} {r['peak']*2**20/r['n']:>6.0f}")
+    print(f"{name:35} {dp:>8} {t:>3} {r['n']:>9} {r['steps']:>5} {m:>10.3f} {1/m:>9.3f} {100*spread:>6.0f}% {r['peak']:>7.1f} {r['peak']*2**20/r['n']:>6.0f}")
 PY
 rm -f "$log"

@@ -1,7 +1,10 @@
 # Multi-phase benchmark, 2-D: the dam-break tank of dam_break_2d_bench.yaml with a
 # 5 cm wet sediment bed (Drucker-Prager, softened) over its floor and an HBP debris
 # column (Mohr-Coulomb) in place of the water; the paper's Table 1 materials.
-# Same integrator (Verlet) and particle count as the Newtonian benchmark.
+# About the particle count of the Newtonian benchmark. The symplectic scheme: with
+# mu_max = 1000 Pa s, Verlet's leapfrog of the viscous term is unstable (a debris particle
+# passes 10 times sqrt(2 g H) within 30 steps); bench/run.sh times the Newtonian case on
+# the same scheme for the ratio.
 name: multiphase_2d_bench
 dimension: 2
 dp: 0.00222
@@ -25,6 +28,7 @@ materials:
     sediment: {saturation: 1, saturated_density: 1750}
 time: {end: 10.0, output_interval: 10.0}
 numerics:
+  integrator: symplectic
   cfl: 0.2
   coefh: 1.0
   viscosity: {model: artificial, alpha: 0.01}

@@ -1,5 +1,6 @@
 # Multi-phase benchmark, 3-D: the dam-break tank of dam_break_3d_bench.yaml with a 5 cm
-# wet sediment bed over its floor and an HBP debris column; Table 1 materials.
+# wet sediment bed over its floor and an HBP debris column; Table 1 materials. The
+# symplectic scheme, as in the 2-D case (Verlet is unstable with mu_max = 1000 Pa s).
 name: multiphase_3d_bench
 dimension: 3
 dp: 0.0165
@@ -24,6 +25,7 @@ materials:
     sediment: {saturation: 1, saturated_density: 1750}
 time: {end: 10.0, output_interval: 10.0}
 numerics:
+  integrator: symplectic
   cfl: 0.2
   coefh: 1.0
   viscosity: {model: artificial, alpha: 0.01}

@@ -24,13 +24,24 @@ struct VelocityGradient {
 template <int D, class Neighbours, class Velocity>
 VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, const Neighbours& grid,
                                       const WendlandC2<D>& kernel, Velocity&& u) {
-  VelocityGradient<D> out;
+  // the sum in D*D scalars, not an Eigen matrix: a matrix accumulator lives in memory, and
+  // its packet stores and loads, which straddle its columns, stall on store forwarding
+  Real L[D][D] = {};
+  int fluid_neighbours = 0;
   const Vec<D> vi = P.v[i];
   grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
-    const Real F = kernel.gradient_factor(std::sqrt(r2));
-    out.L += terms::velocity_gradient<D>(P.mass[j] * P.inv_rho[j], Vec<D>(u(j) - vi), F * r);
-    out.fluid_neighbours += P.phase[j] == Phase::Fluid;
+    const Real VF = P.mass[j] * P.inv_rho[j] * kernel.gradient_factor(std::sqrt(r2));  // V_j F: grad = F r
+    const Vec<D> u_ji = u(j) - vi;
+    for (int a = 0; a < D; ++a) {
+      const Real c = VF * u_ji[a];
+      for (int b = 0; b < D; ++b) L[a][b] += c * r[b];
+    }
+    fluid_neighbours += P.phase[j] == Phase::Fluid;
   });
+  VelocityGradient<D> out;
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) out.L(a, b) = L[a][b];
+  out.fluid_neighbours = fluid_neighbours;
   return out;
 }
 
