@@ -51,6 +51,10 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
     segregation_ = segregation_ || m.segregates();
   }
   viscous_walls_ = viscoplastic_ || cfg.numerics.viscosity == ViscosityModel::Laminar;
+  P_.optional.tau = viscoplastic_ && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
+  P_.optional.x_start = cfg.numerics.integrator == Integrator::Symplectic;
+  P_.optional.v_wall = viscous_walls_;
+  P_.resize_derived();
   for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
   std::size_t counts[4] = {0, 0, 0, 0};
   for (Phase ph : P_.phase) ++counts[static_cast<int>(ph)];

@@ -22,8 +22,9 @@ std::size_t compact_field(std::vector<T>& field, const std::vector<std::uint8_t>
 template <int D>
 template <class T>
 void Particles<D>::permute_field(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
-  std::vector<T>& out = scratch<T>();
-  out.resize(order.size());
+  // a new array for each field, the old one freed at once: the transient is one array
+  // of the largest element type, not a persistent buffer per type
+  std::vector<T> out(order.size());
   for_each_particle(order.size(), [&](std::size_t k) { out[k] = field[order[k]]; });
   field.swap(out);
 }

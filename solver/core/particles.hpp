@@ -10,7 +10,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -51,6 +50,14 @@ struct Particles {
   std::vector<Real> lambda;           // pore-pressure ratio p_pw / p_tot (3.8), clamped
   std::vector<std::uint8_t> yielded;  // rheology says the particle has yielded (phase change)
   std::vector<std::uint8_t> active;   // moves, or a moving particle is listed as its neighbour
+
+  // Derived fields that only some runs use: the Simulation says which its run needs (all
+  // by default); resize_derived() leaves the others empty.
+  struct Optional {
+    bool tau = true;      // the stress-tensor viscous operator
+    bool x_start = true;  // the symplectic scheme
+    bool v_wall = true;   // no-slip viscous walls
+  } optional;
 
   std::size_t size() const { return x.size(); }
 
@@ -102,7 +109,8 @@ struct Particles {
     coarse.push_back(0);
   }
 
-  // Sizes the derived fields to the particle count; new entries are zero.
+  // Sizes the derived fields to the particle count (new entries are zero), the optional
+  // ones the run does not need to nothing.
   void resize_derived() {
     const std::size_t n = size();
     visit_derived([n](const char*, auto& field) {
@@ -112,6 +120,9 @@ struct Particles {
       else
         field.resize(n, T::Zero());
     });
+    if (!optional.tau) std::vector<Mat<D>>().swap(tau);
+    if (!optional.x_start) std::vector<Vec<D>>().swap(x_start);
+    if (!optional.v_wall) std::vector<Vec<D>>().swap(v_wall);
   }
 
   // new[k] = old[order[k]] for every state field and the pressure (derived, but
@@ -143,14 +154,6 @@ struct Particles {
     f("coarse", self.coarse);
   }
 
-  // reusable buffers for permute(), one per element type
-  std::tuple<std::vector<Vec<D>>, std::vector<Mat<D>>, std::vector<Real>, std::vector<std::uint8_t>,
-             std::vector<std::uint32_t>, std::vector<Phase>>
-      scratch_;
-  template <class T>
-  std::vector<T>& scratch() {
-    return std::get<std::vector<T>>(scratch_);
-  }
   template <class T>
   void permute_field(std::vector<T>& field, const std::vector<std::uint32_t>& order);
 };

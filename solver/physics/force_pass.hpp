@@ -112,13 +112,8 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           const Real delta_h_c0 = delta_h * c_i;
           const Real rho0_c2 = mi.eos.rho0() / (c_i * c_i);
 
-          // the sums of (1.1) and (1.2) with the factors common to every pair (rho_i,
-          // 2 delta h c0, 1/rho_i, alpha) taken out and applied once below
-          Real continuity = 0;        // sum V_j v_ij . grad
-          Real diffusion = 0;         // sum (rho_j - rho_i [- rho^H_ji]) (-F r^2)/(r^2 + eta^2) V_j
-          Vec<D> pressure = Vec<D>::Zero();    // sum -(p_i + p_j) V_j grad
-          Vec<D> artificial_acc = Vec<D>::Zero();  // sum m_j c_bar mu_ij / rho_bar grad (mu_ij < 0)
-          Vec<D> acc = Vec<D>::Zero();  // the viscous terms
+          Real drho = 0;
+          Vec<D> acc = Vec<D>::Zero();
           BasalFriction::Wall<D> wall;  // the walls around i, for the basal friction
           BasalFriction::Wall<D> bed;   // the static bed around i, the same
           Real signal = 0;
@@ -129,20 +124,22 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             const Real F = kernel.gradient_factor(std::sqrt(r2));
             const Vec<D> grad = F * r;
             const Vec<D> v = vi - P.v[j];
-            const Real V_j = P.mass[j] * P.inv_rho[j];
-            const Real inv_r2 = 1.0 / (r2 + eta2);  // the artificial terms' 1/(r^2 + eta^2)
+            const Real rho_j = P.rho[j];
+            const Real m_j = P.mass[j];
+            const Real inv_rho_j = P.inv_rho[j];
+            const Real V_j = m_j * inv_rho_j;
 
-            continuity += terms::continuity<D>(V_j, v, grad);  // (1.1)
+            drho += terms::continuity<D>(rho_i, V_j, v, grad);  // (1.1)
             if (diffuses && ph_j != Phase::Boundary && P.material[j] == mat_i) {
-              Real drho_ji = P.rho[j] - rho_i;
+              Real drho_ji = rho_j - rho_i;
               if (diff == DiffusionModel::Fourtakas) drho_ji -= rho0_c2 * g_hydro.dot(-r);  // minus rho^H_ji
-              diffusion += terms::diffusion(drho_ji, F, r2, inv_r2, V_j);
+              drho += terms::diffusion(delta_h_c0, drho_ji, F, r2, eta2, V_j);
             }
             if (!mobile_i) return;
 
-            const Real mu = terms::mu_ij<D>(h, v, r, inv_r2);
+            const Real mu = terms::mu_ij<D>(h, v, r, r2, eta2);
             signal = std::max(signal, std::abs(mu));
-            pressure += terms::pressure<D>(V_j, p_i, P.p[j], grad);  // (1.2), pressure
+            acc += terms::pressure<D>(m_j, p_i, P.p[j], inv_rho_i, inv_rho_j, grad);  // (1.2), pressure
             const bool coulomb_wall = friction.on && !mobile_j;
             if (coulomb_wall) {  // a free-slip wall or bed: its shear is the friction, below
               (ph_j == Phase::Boundary ? wall : bed).add(V_j, grad, p_i, P.p[j]);
@@ -151,25 +148,22 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               // its no-slip velocity
               const Real mu_sum = mobile_j ? mu_i + P.mu_eff[j] : 2.0 * mu_i;
               const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P.v_wall[j]);
-              acc += terms::morris_viscosity<D>(P.mass[j], mu_sum, inv_rho_i, P.inv_rho[j], F, r2, eta2_visc, v_visc);
+              acc += terms::morris_viscosity<D>(m_j, mu_sum, inv_rho_i, inv_rho_j, F, r2, eta2_visc, v_visc);
             } else if constexpr (tensor) {
               // (1.2) as the paper writes it; a wall mirrors the stress of the particle facing it
               const Mat<D> tau_sum = mobile_j ? Mat<D>(tau_i + P.tau[j]) : Mat<D>(2.0 * tau_i);
-              acc += terms::stress<D>(P.mass[j], tau_sum, inv_rho_i, P.inv_rho[j], grad);
+              acc += terms::stress<D>(m_j, tau_sum, inv_rho_i, inv_rho_j, grad);
             } else if constexpr (laminar) {
               const Real nu = one_viscosity ? mi.nu : 0.5 * (mi.nu + materials[P.material[j]].nu);
               const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P.v_wall[j]);
-              acc += terms::laminar_viscosity<D>(P.mass[j], nu, rho_i, P.rho[j], F, r2, eta2_visc, v_visc);
+              acc += terms::laminar_viscosity<D>(m_j, nu, rho_i, rho_j, F, r2, eta2_visc, v_visc);
             }
             if constexpr (artificial) {
-              if (coulomb_wall || mu >= 0) return;  // free slip: no drag but the friction; receding: none
+              if (coulomb_wall) return;  // free slip: no drag but the friction
               const Real c_bar = one_sound_speed ? c_i : 0.5 * (c_i + materials[P.material[j]].eos.c0());
-              artificial_acc += terms::artificial_viscosity<D>(P.mass[j], c_bar, rho_i + P.rho[j], mu, grad);
+              acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + rho_j), mu, grad);
             }
           });
-          Real drho = rho_i * continuity + 2.0 * delta_h_c0 * diffusion;
-          acc += inv_rho_i * pressure;
-          if constexpr (artificial) acc += (2.0 * num.alpha) * artificial_acc;
           if (friction.on && mobile_i) {
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
             acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i, friction.tan_phi, sigma_eff);

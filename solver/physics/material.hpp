@@ -34,9 +34,7 @@ struct Material {
 
   bool segregates() const { return pore && pore->segregation > 0; }  // pore_pressure.segregation
 
-  bool viscoplastic() const {
-    return std::visit([](const auto& f) { return std::decay_t<decltype(f)>::viscoplastic; }, flow);
-  }
+  bool viscoplastic() const { return df::viscoplastic(flow); }
 
   // Pore-water pressure (3.8), scaled by the saturation S (the project's extension).
   Real pore_pressure(Real rho) const {

@@ -10,28 +10,25 @@
 
 namespace df::terms {
 
-// Continuity (1.1): drho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad_i W_ij; the pair's
-// part of the sum (the caller multiplies the sum by rho_i).
+// Continuity (1.1): drho_i/dt += rho_i V_j (v_i - v_j) . grad_i W_ij
 template <int D>
-inline Real continuity(Real V_j, const Vec<D>& v, const Vec<D>& grad) {
-  return V_j * v.dot(grad);
+inline Real continuity(Real rho_i, Real V_j, const Vec<D>& v, const Vec<D>& grad) {
+  return rho_i * V_j * v.dot(grad);
 }
 
 // Density diffusion (delta-SPH), same material only. Molteni & Colagrossi (2009):
 //   D_i = 2 delta h c0 sum_j (rho_j - rho_i) (x_j - x_i) . grad_i W_ij / (r^2 + eta^2) V_j
 // Fourtakas et al. (2019) subtracts the hydrostatic part rho^H_ji of the difference,
 // here linearised: rho^H_ji = rho_0 g . (x_j - x_i) / c0^2 (exact to O(rho g h / B)).
-// With grad = F r: (x_j - x_i) . grad = -F r^2. The pair's part of the sum, with
-// inv_r2 = 1/(r^2 + eta^2); the caller multiplies the sum by 2 delta h c0.
-inline Real diffusion(Real drho_ji, Real F, Real r2, Real inv_r2, Real V_j) {
-  return drho_ji * (-F * r2) * inv_r2 * V_j;
+// With grad = F r: (x_j - x_i) . grad = -F r^2.
+inline Real diffusion(Real delta_h_c0, Real drho_ji, Real F, Real r2, Real eta2, Real V_j) {
+  return 2.0 * delta_h_c0 * drho_ji * (-F * r2) / (r2 + eta2) * V_j;
 }
 
-// Pressure term of (1.2): -m_j (P_i + P_j) / (rho_i rho_j) grad_i W_ij, as
-// -(P_i + P_j) V_j grad_i W_ij (the caller multiplies the sum by 1/rho_i).
+// Pressure term of (1.2): -m_j (P_i + P_j) / (rho_i rho_j) grad_i W_ij
 template <int D>
-inline Vec<D> pressure(Real V_j, Real p_i, Real p_j, const Vec<D>& grad) {
-  return (-(p_i + p_j) * V_j) * grad;
+inline Vec<D> pressure(Real m_j, Real p_i, Real p_j, Real inv_rho_i, Real inv_rho_j, const Vec<D>& grad) {
+  return (-m_j * (p_i + p_j) * inv_rho_i * inv_rho_j) * grad;
 }
 
 // Viscous-stress term of (1.2): m_j (tau_i + tau_j) / (rho_i rho_j) . grad_i W_ij
@@ -40,20 +37,19 @@ inline Vec<D> stress(Real m_j, const Mat<D>& tau_sum, Real inv_rho_i, Real inv_r
   return (m_j * inv_rho_i * inv_rho_j) * (tau_sum * grad);
 }
 
-// h (v . r) / (r^2 + eta^2): the viscous signal of the pair (Monaghan's mu_ij), with
-// inv_r2 = 1/(r^2 + eta^2).
+// h (v . r) / (r^2 + eta^2): the viscous signal of the pair (Monaghan's mu_ij).
 template <int D>
-inline Real mu_ij(Real h, const Vec<D>& v, const Vec<D>& r, Real inv_r2) {
-  return h * v.dot(r) * inv_r2;
+inline Real mu_ij(Real h, const Vec<D>& v, const Vec<D>& r, Real r2, Real eta2) {
+  return h * v.dot(r) / (r2 + eta2);
 }
 
-// Monaghan (1992) artificial viscosity, approaching pairs (mu_ij < 0) only:
-//   -m_j Pi_ij grad_i W_ij,  Pi_ij = -alpha c_bar mu_ij / rho_bar, rho_bar = (rho_i + rho_j)/2;
-// the pair's part without the factor 2 alpha (the caller multiplies the sum by it):
-//   m_j c_bar mu_ij / (rho_i + rho_j) grad_i W_ij
+// Monaghan (1992) artificial viscosity, approaching pairs only:
+//   -m_j Pi_ij grad_i W_ij,  Pi_ij = -alpha c_bar mu_ij / rho_bar
 template <int D>
-inline Vec<D> artificial_viscosity(Real m_j, Real c_bar, Real rho_sum, Real mu, const Vec<D>& grad) {
-  return (m_j * c_bar * mu / rho_sum) * grad;
+inline Vec<D> artificial_viscosity(Real m_j, Real alpha, Real c_bar, Real rho_bar, Real mu, const Vec<D>& grad) {
+  if (mu >= 0) return Vec<D>::Zero();
+  const Real pi_ij = -alpha * c_bar * mu / rho_bar;
+  return (-m_j * pi_ij) * grad;
 }
 
 // Laminar viscosity (Lo & Shao 2002, as in DualSPHysics):

@@ -25,6 +25,7 @@ namespace df {
 template <int D>
 void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
                    const std::vector<Material>& materials, Real yield_ratio, bool free_slip_walls = false) {
+  const bool keep_tau = !P.tau.empty();  // the stress-tensor operator's tau (3.1)
   for (std::size_t k = 0; k < materials.size(); ++k) {
     const Material& mat = materials[k];
     const LawContext context = mat.law_context(yield_ratio);
@@ -34,7 +35,7 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
             if (P.material[i] != k) return;
             const Phase ph = P.phase[i];
             if (ph == Phase::Boundary) {
-              P.tau[i].setZero();
+              if (keep_tau) P.tau[i].setZero();
               return;
             }
             RheologyInput in;
@@ -47,10 +48,13 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
               // wall); a static bed particle the true velocities, which decide whether it yields
               const bool mobile = moves(ph);
               const VelocityGradient<D> grad_u =
-                  velocity_gradient(i, P, nlist, kernel, [&](std::size_t j) -> const Vec<D>& {
-                    if (!mobile || moves(P.phase[j])) return P.v[j];
-                    return free_slip_walls ? P.v[i] : P.v_wall[j];
-                  });
+                  velocity_gradient(
+                      i, P, nlist, kernel,
+                      [&](std::size_t j) -> const Vec<D>& {
+                        if (!mobile || moves(P.phase[j])) return P.v[j];
+                        return free_slip_walls ? P.v[i] : P.v_wall[j];
+                      },
+                      !mobile || free_slip_walls);  // the walls' and static bed's u_j - u_i is 0 then
               S = terms::deviatoric_strain_rate<D>(grad_u.L);
               in.shear_rate = terms::equivalent_shear_rate<D>(S, grad_u.L.trace());
               in.debris_neighbours = grad_u.fluid_neighbours;
@@ -61,10 +65,7 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
             P.tau_y[i] = r.tau_y;
             P.lambda[i] = r.lambda;
             P.yielded[i] = r.yielded;
-            if (P.active[i])
-              P.tau[i] = 2.0 * r.mu_eff * S;  // (3.1)
-            else
-              P.tau[i].setZero();
+            if (keep_tau) P.tau[i] = P.active[i] ? Mat<D>(2.0 * r.mu_eff * S) : Mat<D>::Zero();  // (3.1)
           });
         },
         mat.flow, mat.yield);

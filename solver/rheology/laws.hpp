@@ -18,12 +18,17 @@
 #include "rheology/newtonian.hpp"
 #include "rheology/no_yield.hpp"
 
+#include <type_traits>
 #include <variant>
 
 namespace df {
 
 using FlowLaw = std::variant<Newtonian, HBP>;
 using YieldLaw = std::variant<NoYield, ConstantYield, MohrCoulomb, DruckerPrager>;
+
+inline bool viscoplastic(const FlowLaw& flow) {
+  return std::visit([](const auto& f) { return std::decay_t<decltype(f)>::viscoplastic; }, flow);
+}
 
 // What a particle brings to its rheology.
 struct RheologyInput {

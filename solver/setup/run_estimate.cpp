@@ -18,14 +18,22 @@ constexpr double element_bytes(const Field&) {
   return static_cast<double>(sizeof(typename std::decay_t<Field>::value_type));
 }
 
-// Bytes per particle of the particle arrays, from the field types themselves.
+// Bytes per particle of the particle arrays, from the field types themselves; the
+// optional derived fields (Particles::Optional) where the case needs them.
 template <int D>
 struct FieldBytes {
   double state = 0, derived = 0;
-  FieldBytes() {
+  bool tau = false;  // the stress tensor is kept
+  explicit FieldBytes(const CaseConfig& cfg) {
     Particles<D> p;
     p.visit_state([&](const char*, const auto& f) { state += element_bytes(f); });
     p.visit_derived([&](const char*, const auto& f) { derived += element_bytes(f); });
+    bool viscoplastic = false;
+    for (const auto& m : cfg.materials) viscoplastic = viscoplastic || df::viscoplastic(m.flow);
+    tau = viscoplastic && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
+    if (!tau) derived -= sizeof(Mat<D>);
+    if (cfg.numerics.integrator != Integrator::Symplectic) derived -= sizeof(Vec<D>);  // x_start
+    if (!(viscoplastic || cfg.numerics.viscosity == ViscosityModel::Laminar)) derived -= sizeof(Vec<D>);  // v_wall
   }
 };
 
@@ -60,10 +68,10 @@ RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
   e.neighbours = lattice_neighbours(D, reach / cfg.dp);
   e.list_entries = e.neighbours * (moving + kWallNeighbourShare * e.boundary);
 
-  const FieldBytes<D> fb;
-  constexpr double vec = sizeof(Vec<D>), mat = sizeof(Mat<D>), real = sizeof(Real);
-  // Particles::permute's scratch holds one array per element type
-  const double sort_scratch = vec + mat + real + sizeof(std::uint8_t) + sizeof(std::uint32_t) + sizeof(Phase);
+  const FieldBytes<D> fb(cfg);
+  constexpr double vec = sizeof(Vec<D>), real = sizeof(Real);
+  // Particles::permute's transient: one array of the largest element type sorted
+  const double sort_scratch = fb.tau ? sizeof(Mat<D>) : vec;
   // the simulation's order_ (sort) and keep_ (removal, phase change) scratch
   const double sim_scratch = sizeof(std::uint32_t) + sizeof(std::uint8_t);
   e.fields = n * (fb.state + fb.derived + sort_scratch + sim_scratch);
