@@ -50,7 +50,9 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
     pore_pressure_ = pore_pressure_ || m.pore.has_value();
     segregation_ = segregation_ || m.segregates();
   }
-  viscous_walls_ = viscoplastic_ || cfg.numerics.viscosity == ViscosityModel::Laminar;
+  // walls.slip: coulomb makes every wall and the static bed a free-slip surface with
+  // friction: no viscous term sees a wall velocity then
+  viscous_walls_ = (viscoplastic_ || cfg.numerics.viscosity == ViscosityModel::Laminar) && !friction_.on;
   P_.optional.tau = viscoplastic_ && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
   P_.optional.x_start = cfg.numerics.integrator == Integrator::Symplectic;
   P_.optional.v_wall = viscous_walls_;

@@ -88,7 +88,7 @@ class Simulation final : public Solver {
   Real c_max_ = 0;          // largest sound speed
   Real expected_max_speed_ = 0;
   bool viscoplastic_ = false;   // some material is viscoplastic: viscous stress from mu_eff
-  bool viscous_walls_ = false;  // physical viscosity: walls need their no-slip velocity
+  bool viscous_walls_ = false;  // physical viscosity and no-slip walls: walls need their no-slip velocity
   bool pore_pressure_ = false;  // some material's pore pressure evolves
   bool segregation_ = false;    // and segregates (pore_pressure.segregation > 0)
   std::vector<Real> depth_;     // scratch: the flow depth of each column (pore pressure)

@@ -33,7 +33,8 @@ struct FieldBytes {
     tau = viscoplastic && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
     if (!tau) derived -= sizeof(Mat<D>);
     if (cfg.numerics.integrator != Integrator::Symplectic) derived -= sizeof(Vec<D>);  // x_start
-    if (!(viscoplastic || cfg.numerics.viscosity == ViscosityModel::Laminar)) derived -= sizeof(Vec<D>);  // v_wall
+    if (!(viscoplastic || cfg.numerics.viscosity == ViscosityModel::Laminar) || cfg.walls.slip == WallSlip::Coulomb)
+      derived -= sizeof(Vec<D>);  // v_wall
   }
 };
 
