@@ -38,7 +38,8 @@ for r in $(seq "$repeats"); do
       case_file=cases/usgs_gate_release.yaml extra=(--set dimension=3)
     fi
     for t in 1 2; do
-      echo "scheme=${scheme:-file} $("$bin" "$case_file" --threads "$t" --steps "$steps" --set dp="$dp" "${extra[@]}")" >>"$log"
+      line=$("$bin" "$case_file" --threads "$t" --steps "$steps" --set dp="$dp" "${extra[@]}")  # stops on failure
+      echo "scheme=${scheme:-file} $line" >>"$log"
     done
   done
 done

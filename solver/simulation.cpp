@@ -154,9 +154,7 @@ void Simulation<D>::rebuild_neighbours() {
   bool identity = true;
   for (std::size_t k = 0; k < order_.size() && identity; ++k) identity = order_[k] == k;
   if (!identity) P_.permute(order_, true);
-  nlist_.build(grid_, P_.x, [&](std::size_t i, std::size_t j) {
-    return P_.phase[i] == Phase::Boundary && P_.phase[j] == Phase::Boundary;
-  });
+  nlist_.build(grid_, P_.x, [&](std::size_t i) { return P_.phase[i] == Phase::Boundary; });
 }
 
 template <int D>
@@ -318,9 +316,7 @@ void Simulation<D>::restore_state(const SolverState& s) {
   grid_.sort_order(built, order_);
   for (std::size_t k = 0; k < order_.size(); ++k)
     if (order_[k] != k) throw std::runtime_error("the checkpoint's particles are not in cell order");
-  nlist_.build(grid_, built, [&](std::size_t i, std::size_t j) {
-    return P_.phase[i] == Phase::Boundary && P_.phase[j] == Phase::Boundary;
-  });
+  nlist_.build(grid_, built, [&](std::size_t i) { return P_.phase[i] == Phase::Boundary; });
   update_pressure();
 }
 

@@ -38,6 +38,11 @@ class CellGrid {
   template <class Fn>
   [[gnu::flatten]] void for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const;
 
+  // fn(begin, end) for the index range of each cell around cell ci (ci's own included),
+  // in the order for_each_neighbour visits them; empty cells too.
+  template <class Fn>
+  void for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const;
+
   std::array<int, D> cell_of(const Vec<D>& p) const {
     std::array<int, D> c{};
     for (int a = 0; a < D; ++a) {
@@ -75,6 +80,38 @@ class CellGrid {
   std::vector<std::uint32_t> key_;         // scratch: rank of each particle's cell
   std::vector<std::uint32_t> cursor_;      // scratch for the counting sort
 };
+
+template <int D>
+template <class Fn>
+void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const {
+  constexpr int kRows = D == 2 ? 3 : 9;
+  for (int row = 0; row < kRows; ++row) {
+    std::array<int, D> c = ci;
+    bool skip = false;
+    int rest = row;
+    for (int a = 1; a < D && !skip; ++a) {
+      const int off = rest % 3 - 1;
+      rest /= 3;
+      int k = ci[a] + off;
+      if (k < 0 || k >= n_[a]) {
+        skip = !domain_.periodic[a];
+        k = k < 0 ? k + n_[a] : k - n_[a];
+      }
+      c[a] = k;
+    }
+    if (skip) continue;
+    for (int off = -1; off <= 1; ++off) {
+      int k = ci[0] + off;
+      if (k < 0 || k >= n_[0]) {
+        if (!domain_.periodic[0]) continue;
+        k = k < 0 ? k + n_[0] : k - n_[0];
+      }
+      c[0] = k;
+      const std::uint32_t r = rank_[linear(c)];
+      fn(cell_start_[r], cell_start_[r + 1]);
+    }
+  }
+}
 
 template <int D>
 template <class Fn>

@@ -24,10 +24,10 @@ class NeighbourList {
   std::size_t entries() const { return index_.size(); }
   std::size_t builds() const { return builds_; }
 
-  // Builds the lists for positions x, sorted by the grid's last sort_order. Pairs for
-  // which skip(i, j) is true are left out (two fixed walls, say).
-  template <class Skip>
-  void build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Skip&& skip);
+  // Builds the lists for positions x, sorted by the grid's last sort_order. Pairs of two
+  // particles for which wall(i) is true are left out (two fixed walls exchange nothing).
+  template <class Wall>
+  void build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall);
 
   // True once some particle has moved 0.4 skin or more since the last build (half the
   // skin, less a margin for the motion within one step).

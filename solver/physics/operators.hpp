@@ -21,24 +21,24 @@ struct VelocityGradient {
 // hold 1 / rho).
 // `neighbours` is a CellGrid or a NeighbourList (anything with for_each_neighbour);
 // u(j) gives the velocity particle j shows (its own, or a wall's no-slip velocity).
-// With `moving_only`, the sum runs over the moving neighbours alone: for a particle that
-// does not move, walls and the static bed around it add u_j - u_i = 0.
+// A neighbour with u_j - u_i exactly 0 (walls around a particle at rest, a free-slip wall)
+// adds exactly 0 and is passed over before its kernel is evaluated.
 template <int D, class Neighbours, class Velocity>
 VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, const Neighbours& grid,
-                                      const WendlandC2<D>& kernel, Velocity&& u, bool moving_only = false) {
+                                      const WendlandC2<D>& kernel, Velocity&& u) {
   // the sum in D*D scalars, not an Eigen matrix: a matrix accumulator lives in memory, and
   // its packet stores and loads, which straddle its columns, stall on store forwarding
   Real L[D][D] = {};
   int fluid_neighbours = 0;
   const Vec<D> vi = P.v[i];
   grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
-    if (moving_only && !moves(P.phase[j])) return;
+    fluid_neighbours += P.phase[j] == Phase::Fluid;
+    const Vec<D> u_ji = u(j) - vi;
+    if ((u_ji.array() == 0).all()) return;
     const Real V_j = P.mass[j] * P.inv_rho[j];
     const Vec<D> grad = kernel.gradient_factor(std::sqrt(r2)) * r;
-    const Vec<D> u_ji = u(j) - vi;
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) L[a][b] += (V_j * u_ji[a]) * grad[b];
-    fluid_neighbours += P.phase[j] == Phase::Fluid;
   });
   VelocityGradient<D> out;
   for (int a = 0; a < D; ++a)

@@ -48,13 +48,10 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
               // wall); a static bed particle the true velocities, which decide whether it yields
               const bool mobile = moves(ph);
               const VelocityGradient<D> grad_u =
-                  velocity_gradient(
-                      i, P, nlist, kernel,
-                      [&](std::size_t j) -> const Vec<D>& {
-                        if (!mobile || moves(P.phase[j])) return P.v[j];
-                        return free_slip_walls ? P.v[i] : P.v_wall[j];
-                      },
-                      !mobile || free_slip_walls);  // the walls' and static bed's u_j - u_i is 0 then
+                  velocity_gradient(i, P, nlist, kernel, [&](std::size_t j) -> const Vec<D>& {
+                    if (!mobile || moves(P.phase[j])) return P.v[j];
+                    return free_slip_walls ? P.v[i] : P.v_wall[j];
+                  });
               S = terms::deviatoric_strain_rate<D>(grad_u.L);
               in.shear_rate = terms::equivalent_shear_rate<D>(S, grad_u.L.trace());
               in.debris_neighbours = grad_u.fluid_neighbours;
