@@ -50,13 +50,7 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
     pore_pressure_ = pore_pressure_ || m.pore.has_value();
     segregation_ = segregation_ || m.segregates();
   }
-  // walls.slip: coulomb makes every wall and the static bed a free-slip surface with
-  // friction: no viscous term sees a wall velocity then
-  viscous_walls_ = (viscoplastic_ || cfg.numerics.viscosity == ViscosityModel::Laminar) && !friction_.on;
-  P_.optional.tau = viscoplastic_ && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
-  P_.optional.x_start = cfg.numerics.integrator == Integrator::Symplectic;
-  P_.optional.v_wall = viscous_walls_;
-  P_.resize_derived();
+  viscous_walls_ = P_.optional.v_wall;  // set with the particles (setup/initial_state.hpp)
   for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
   std::size_t counts[4] = {0, 0, 0, 0};
   for (Phase ph : P_.phase) ++counts[static_cast<int>(ph)];

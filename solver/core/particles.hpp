@@ -15,6 +15,14 @@
 
 namespace df {
 
+// Derived fields that only some runs use (setup/initial_state.hpp's optional_fields()
+// says which a case needs; all by default); resize_derived() leaves the others empty.
+struct OptionalFields {
+  bool tau = true;      // the stress-tensor viscous operator
+  bool x_start = true;  // the symplectic scheme
+  bool v_wall = true;   // no-slip viscous walls
+};
+
 template <int D>
 struct Particles {
   // ---- state --------------------------------------------------------------------
@@ -51,13 +59,7 @@ struct Particles {
   std::vector<std::uint8_t> yielded;  // rheology says the particle has yielded (phase change)
   std::vector<std::uint8_t> active;   // moves, or a moving particle is listed as its neighbour
 
-  // Derived fields that only some runs use: the Simulation says which its run needs (all
-  // by default); resize_derived() leaves the others empty.
-  struct Optional {
-    bool tau = true;      // the stress-tensor viscous operator
-    bool x_start = true;  // the symplectic scheme
-    bool v_wall = true;   // no-slip viscous walls
-  } optional;
+  OptionalFields optional;
 
   std::size_t size() const { return x.size(); }
 

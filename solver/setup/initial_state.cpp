@@ -123,6 +123,7 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
       region.push_back(static_cast<std::uint16_t>(k));
     }
   }
+  st.particles.optional = optional_fields(cfg);
   st.particles.resize_derived();
 
   // Domain: as given, or the particles' bounding box grown on every side.
@@ -156,6 +157,16 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
   }
   check_overlap(st.particles, region, st.domain, dp, 2.0 * h, cfg);
   return st;
+}
+
+OptionalFields optional_fields(const CaseConfig& cfg) {
+  bool viscoplastic = false;
+  for (const auto& m : cfg.materials) viscoplastic = viscoplastic || df::viscoplastic(m.flow);
+  OptionalFields f;
+  f.tau = viscoplastic && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
+  f.x_start = cfg.numerics.integrator == Integrator::Symplectic;
+  f.v_wall = (viscoplastic || cfg.numerics.viscosity == ViscosityModel::Laminar) && cfg.walls.slip != WallSlip::Coulomb;
+  return f;
 }
 
 template CellGrid<2> make_cell_grid<2>(const Domain<2>&, Real, const CaseConfig&);

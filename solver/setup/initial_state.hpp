@@ -27,6 +27,12 @@ struct InitialState {
 template <int D>
 InitialState<D> build_initial_state(const CaseConfig& cfg);
 
+// The optional derived fields the case's run reads: the stress tensor with the
+// stress-tensor operator of a viscoplastic case, x^n with the symplectic scheme, the walls'
+// no-slip velocity with physical viscosity on walls that are not free-slip (walls.slip:
+// coulomb).
+OptionalFields optional_fields(const CaseConfig& cfg);
+
 // A cell grid over the domain; a periodic axis too short for it is a CaseError.
 template <int D>
 CellGrid<D> make_cell_grid(const Domain<D>& domain, Real support, const CaseConfig& cfg);

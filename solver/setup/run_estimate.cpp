@@ -3,6 +3,7 @@
 #include "core/kernel.hpp"
 #include "core/particles.hpp"
 #include "setup/geometry.hpp"
+#include "setup/initial_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,13 +29,11 @@ struct FieldBytes {
     Particles<D> p;
     p.visit_state([&](const char*, const auto& f) { state += element_bytes(f); });
     p.visit_derived([&](const char*, const auto& f) { derived += element_bytes(f); });
-    bool viscoplastic = false;
-    for (const auto& m : cfg.materials) viscoplastic = viscoplastic || df::viscoplastic(m.flow);
-    tau = viscoplastic && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
-    if (!tau) derived -= sizeof(Mat<D>);
-    if (cfg.numerics.integrator != Integrator::Symplectic) derived -= sizeof(Vec<D>);  // x_start
-    if (!(viscoplastic || cfg.numerics.viscosity == ViscosityModel::Laminar) || cfg.walls.slip == WallSlip::Coulomb)
-      derived -= sizeof(Vec<D>);  // v_wall
+    const OptionalFields kept = optional_fields(cfg);
+    tau = kept.tau;
+    if (!kept.tau) derived -= sizeof(Mat<D>);
+    if (!kept.x_start) derived -= sizeof(Vec<D>);
+    if (!kept.v_wall) derived -= sizeof(Vec<D>);
   }
 };
 
