@@ -110,15 +110,34 @@ def smooth(t, y, width):
     return out
 
 
-def compare(run, data_dir, width):
+def member_columns(run):
     rows = read_run(run)
-    t = column(rows, "time")
-    out = {"run": run, "t": t, "front": column(rows, "front_x"), "gauges": {}, "smooth": width}
+    cols = {"time": column(rows, "time"), "front_x": column(rows, "front_x")}
     for x in GAUGES:
         name = "h_%d" % x
         if name not in rows[0]:
             fail("%s: diagnostics.csv has no column %s (add %d to diagnostics.gauges)" % (run, name, x))
-        h = smooth(t, column(rows, name), width)
+        cols[name] = column(rows, name)
+    return cols
+
+
+def ensemble_columns(runs):
+    """The members' series averaged, each interpolated to the first member's times (the
+    diagnostics fall on the first step past each interval, a fraction of a step apart
+    from member to member), over the time they all cover."""
+    members = [member_columns(r) for r in runs]
+    end = min(m["time"][-1] for m in members)
+    t = [tt for tt in members[0]["time"] if tt <= end]
+    return {k: ([sum(interp(m["time"], m[k], tt) for m in members) / len(members) for tt in t] if k != "time" else t)
+            for k in members[0]}
+
+
+def compare(run, data_dir, width, cols=None):
+    cols = cols if cols is not None else member_columns(run)
+    t = cols["time"]
+    out = {"run": run, "t": t, "front": cols["front_x"], "gauges": {}, "smooth": width}
+    for x in GAUGES:
+        h = smooth(t, cols["h_%d" % x], width)
         td, hd, sd = read_data(data_dir, x)
         a_m, a_s = arrival(td, hd), arrival(t, h)
         k_m = max(range(len(hd)), key=lambda i: hd[i])
@@ -188,11 +207,18 @@ def main():
     ap.add_argument("--plots")
     ap.add_argument("--labels")
     ap.add_argument("--smooth", type=float, default=0.25, help="moving-average window for the model (s)")
+    ap.add_argument("--ensemble", action="store_true",
+                    help="the runs are members of one ensemble: compare the mean of their series")
     ap.add_argument("--check", nargs=2, type=float, metavar=("ARRIVAL", "PEAK"),
                     help="exit 1 unless every arrival time and peak thickness is within these relative errors")
     args = ap.parse_args()
-    results = [compare(r, args.data, args.smooth) for r in args.runs]
-    labels = args.labels.split(",") if args.labels else [os.path.basename(os.path.normpath(r)) for r in args.runs]
+    if args.ensemble:
+        name = "ensemble mean of %d runs (%s)" % (len(args.runs), ", ".join(args.runs))
+        results = [compare(name, args.data, args.smooth, ensemble_columns(args.runs))]
+        labels = args.labels.split(",") if args.labels else ["ensemble mean of %d runs" % len(args.runs)]
+    else:
+        results = [compare(r, args.data, args.smooth) for r in args.runs]
+        labels = args.labels.split(",") if args.labels else [os.path.basename(os.path.normpath(r)) for r in args.runs]
     if len(labels) != len(results):
         fail("--labels needs one label per run")
     text = report(results)

@@ -41,7 +41,7 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
       bed_(P_, cfg.dp, cfg.diagnostics.bed_cell > 0 ? cfg.diagnostics.bed_cell : 4 * cfg.dp),
       gravity_(to_vec<D>(cfg.gravity)),
       eta2_(0.01 * kernel_.h() * kernel_.h()),
-      friction_(cfg.walls, kernel_, cfg.dp),
+      friction_(cfg.walls, kernel_, cfg.dp, to_vec<D>(cfg.gravity).norm()),
       notes_(std::move(initial.notes)) {
   expected_max_speed_ = initial.expected_max_speed;
   for (const auto& m : materials_) {

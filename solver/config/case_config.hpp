@@ -111,6 +111,7 @@ struct WallConfig {
   WallSlip slip = WallSlip::NoSlip;
   Real friction_angle = 0;  // phi_bed (degrees), Coulomb
   Real slip_speed = 0.01;   // m/s: below this slip speed the friction's direction is regularised
+  Real turbulence = 0;      // Voellmy's xi (m/s^2): a resistance rho g |u|^2 / xi besides the friction; 0 = none
 };
 
 // Stops a run that is blowing up, before it fills the disk with NaNs.
@@ -156,6 +157,15 @@ struct DiagnosticsConfig {
   Real centre_y = 0;
 };
 
+// Initial positions of the moving particles displaced by a seeded pseudo-random amount,
+// for ensembles of runs that differ only by a perturbation far below any physical scale
+// (a run at dp 0.1 m is chaotic at the scale of its particles: round-off alone moves the
+// flume's arrivals by several per cent; docs/validation.md).
+struct PerturbationConfig {
+  Real amplitude = 0;  // in dp: each coordinate moved by up to +-amplitude dp; 0 = off
+  int seed = 0;
+};
+
 struct DomainConfig {
   bool given = false;  // else: bounding box of the particles plus a margin
   Vec3 min{0, 0, 0};
@@ -180,6 +190,7 @@ struct CaseConfig {
   PhaseChangeConfig phase_change;
   DiagnosticsConfig diagnostics;
   GuardConfig guard;
+  PerturbationConfig perturbation;
 };
 
 }  // namespace df

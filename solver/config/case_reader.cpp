@@ -134,12 +134,13 @@ void read_walls(YamlMap& root, CaseConfig& c) {
   if (wc.slip == WallSlip::Coulomb) {
     wc.friction_angle = w.real("friction_angle", std::nullopt, Range::between(0, 89));
     wc.slip_speed = w.real("slip_speed", 0.01, Range::positive());
+    wc.turbulence = w.real("turbulence", 0.0, Range::non_negative());
     if (c.numerics.boundary != BoundaryModel::Extrapolated)
       w.fail("slip",
              "coulomb needs numerics.boundary: extrapolated (the friction's normal stress is the pressure "
              "the flow puts on the wall)");
   } else {
-    for (const char* key : {"friction_angle", "slip_speed"})
+    for (const char* key : {"friction_angle", "slip_speed", "turbulence"})
       if (w.has(key)) w.fail(key, "only used with slip: coulomb");
   }
   w.finish();
@@ -253,6 +254,13 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
     c.guard.density_band = g.real("density_band", 0.5, Range::open_closed(0, 10));
     c.guard.speed_factor = g.real("speed_factor", 10.0, Range::at_least(1));
     g.finish();
+  }
+
+  if (auto found = root.optional_map("perturbation")) {
+    YamlMap& pm = *found;
+    c.perturbation.amplitude = pm.real("amplitude", std::nullopt, Range::open_closed(0, 0.1));
+    c.perturbation.seed = pm.integer("seed", std::nullopt, Range::between(0, 1000000000));
+    pm.finish();
   }
 
   // the application's sections: its reader (app/app_settings.cpp) checks them

@@ -64,14 +64,16 @@ struct BasalFriction {
   Real tan_phi = 0;
   Real slip_speed2 = 1e-4;  // s^2
   Real inv_phi0 = 0;
+  Real g_over_xi = 0;  // |g| / xi of the Voellmy resistance, 0 without
 
   BasalFriction() = default;
   template <int D>
-  BasalFriction(const WallConfig& w, const WendlandC2<D>& kernel, Real dp)
+  BasalFriction(const WallConfig& w, const WendlandC2<D>& kernel, Real dp, Real gravity)
       : on(w.slip == WallSlip::Coulomb),
         tan_phi(std::tan(w.friction_angle * std::numbers::pi_v<Real> / 180.0)),
         slip_speed2(w.slip_speed * w.slip_speed),
-        inv_phi0(on ? 1.0 / friction_normaliser(kernel, dp) : 0.0) {}
+        inv_phi0(on ? 1.0 / friction_normaliser(kernel, dp) : 0.0),
+        g_over_xi(on && w.turbulence > 0 ? gravity / w.turbulence : 0.0) {}
 
   // What a particle gathers over its wall neighbours j for the friction.
   template <int D>
@@ -117,7 +119,7 @@ struct BasalFriction {
     const Vec<D> slip = v - v.dot(n) * n;
     const Real sigma = normal_stress(wall);  // sigma_n
     const Real effective = sigma_eff >= 0 ? std::min(sigma_eff, sigma) : (1.0 - lambda) * sigma;
-    const Real traction = effective * tan_phi_surface;  // tau_b
+    const Real traction = effective * tan_phi_surface + rho * g_over_xi * slip.squaredNorm();  // tau_b
     return -(traction * area * inv_phi0 / rho) / std::sqrt(slip.squaredNorm() + slip_speed2) * slip;
   }
 };

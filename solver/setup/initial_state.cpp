@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -54,6 +55,31 @@ void check_overlap(const Particles<D>& parts, const std::vector<std::uint16_t>& 
       }
       throw CaseError(msg.str());
     });
+  }
+}
+
+// SplitMix64 (Steele, Lea & Flood 2014): the same sequence on every platform and
+// compiler, unlike the standard library's distributions.
+std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// The case's perturbation: each coordinate of each moving particle moved by a uniform
+// amount in [-a dp, a dp), drawn from the seed and the particle's place in the set-up
+// order (walls stay on their lattice).
+template <int D>
+void perturb(Particles<D>& parts, const PerturbationConfig& pc, Real dp) {
+  if (pc.amplitude <= 0) return;
+  std::uint64_t state = 0x5DEECE66Dull ^ (static_cast<std::uint64_t>(pc.seed) * 0xD1B54A32D192ED03ull);
+  const Real scale = 2.0 * pc.amplitude * dp / 9007199254740992.0;  // 2^53
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    for (int a = 0; a < D; ++a) {
+      const Real u = static_cast<Real>(splitmix64(state) >> 11);  // [0, 2^53)
+      if (parts.phase[i] != Phase::Boundary) parts.x[i][a] += scale * u - pc.amplitude * dp;
+    }
   }
 }
 
@@ -125,6 +151,7 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
   }
   st.particles.optional = optional_fields(cfg);
   st.particles.resize_derived();
+  perturb(st.particles, cfg.perturbation, dp);
 
   // Domain: as given, or the particles' bounding box grown on every side.
   const Real h = smoothing_length(D, cfg.numerics.coefh, dp);

@@ -9,12 +9,22 @@
 // (measured 0.06 %). A bed with phi_bed = 40 deg (tan 40 > tan 31) holds the layer: the
 // row on the bed creeps at about the regularisation's slip speed (under 0.03 m/s against
 // 1 m/s sliding).
+//
+// With Voellmy's resistance besides the friction (walls.turbulence xi: tau_b + rho g u^2 /
+// xi), the layer's slip on the bed tends to the terminal speed
+//   u_t = sqrt(xi h (sin 31 - cos 31 tan phi_bed)),   u(t) = u_t tanh(a t / u_t),
+// again at every spacing: xi = 10 m/s^2 with the 0.2 m layer gives u_t = 0.64 m/s, reached
+// within 0.4 % by t = 1 s. The formula is for the slip, so the row on the bed is compared
+// (the layer shears above it: its mean is g sin 31 h^2 / (3 nu) = 0.067 m/s faster at the
+// terminal state, the row's half spacing up 0.005-0.01 m/s). Tolerances as above.
 #include "sim_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace df {
 namespace {
@@ -35,14 +45,25 @@ double expected_acceleration(const CaseConfig& cfg) {
   return cfg.gravity[0] - std::abs(cfg.gravity[1]) * tan_phi;  // g sin - g cos tan
 }
 
-double slide(const std::string& dp, const std::string& phi, double* expected = nullptr, double* basal = nullptr) {
-  const CaseConfig cfg =
-      test::load_case(test::source_path("cases/coulomb_slide_2d.yaml"), {"dp=" + dp, "walls.friction_angle=" + phi});
+double slide(const std::string& dp, const std::string& phi, double* expected = nullptr, double* basal = nullptr,
+             std::vector<std::string> extra = {}) {
+  extra.push_back("dp=" + dp);
+  extra.push_back("walls.friction_angle=" + phi);
+  const CaseConfig cfg = test::load_case(test::source_path("cases/coulomb_slide_2d.yaml"), extra);
   Simulation<2> sim(cfg);
   test::run_until(sim, cfg.time.end);
   const double u = mean_slide_speed(sim.particles());
   if (basal) *basal = mean_slide_speed(sim.particles(), cfg.dp);  // the row on the bed
-  if (expected) *expected = expected_acceleration(cfg) * sim.time();
+  if (expected) {
+    const double a = expected_acceleration(cfg);
+    if (cfg.walls.turbulence > 0) {  // tanh approach to u_t, the layer 0.2 m deep
+      const double g = std::hypot(cfg.gravity[0], cfg.gravity[1]);
+      const double ut = std::sqrt(cfg.walls.turbulence * 0.2 * a / g);
+      *expected = ut * std::tanh(a * sim.time() / ut);
+    } else {
+      *expected = a * sim.time();
+    }
+  }
   std::printf("dp = %s m, phi_bed = %s deg: mean speed %.4f m/s at t = %.3f s", dp.c_str(), phi.c_str(), u, sim.time());
   if (expected) std::printf(" (formula %.4f m/s)", *expected);
   std::printf("\n");
@@ -53,6 +74,17 @@ TEST(BasalFriction, SlidingLayerAcceleratesAsCoulombSaysAtTwoSpacings) {
   double expected = 0;
   const double coarse = slide("0.02", "20", &expected);
   const double fine = slide("0.01", "20");
+  EXPECT_NEAR(coarse, expected, 0.03 * expected);
+  EXPECT_NEAR(fine, expected, 0.03 * expected);
+  EXPECT_NEAR(fine, coarse, 0.02 * expected);
+}
+
+TEST(BasalFriction, VoellmyResistanceGivesTheTerminalSpeedAtTwoSpacings) {
+  const std::vector<std::string> voellmy = {"walls.turbulence=10", "time.end=1.0"};
+  double expected = 0, coarse = 0, fine = 0;
+  slide("0.02", "20", &expected, &coarse, voellmy);
+  slide("0.01", "20", nullptr, &fine, voellmy);
+  std::printf("slip (the row on the bed): %.4f m/s (dp 0.02), %.4f m/s (dp 0.01)\n", coarse, fine);
   EXPECT_NEAR(coarse, expected, 0.03 * expected);
   EXPECT_NEAR(fine, expected, 0.03 * expected);
   EXPECT_NEAR(fine, coarse, 0.02 * expected);

@@ -112,6 +112,8 @@ TEST(CaseReader, OutOfRange) {
   expect_error(with("dp: 0.01\n", "dp: 0.01\nnumerics: {cfl: 0}\n"), R"(numerics\.cfl: must be > 0 \(got 0\))");
   expect_error(with("dimension: 2", "dimension: 4"), R"(dimension: must be 2 or 3)");
   expect_error(with("max: [0.1, 0.1]", "max: [0.1, -0.1]"), R"(geometry\[1\]\.box\.max: must be greater than min)");
+  expect_error(with("dp: 0.01\n", "dp: 0.01\nwalls: {slip: coulomb, friction_angle: 30, turbulence: -5}\nnumerics: {boundary: extrapolated}\n"),
+               R"(walls\.turbulence: must be >= 0 \(got -5\))");
 }
 
 TEST(CaseReader, UnknownChoiceAndMaterial) {
@@ -127,6 +129,8 @@ TEST(CaseReader, UnknownChoiceAndMaterial) {
 }
 
 TEST(CaseReader, ConflictingKeys) {
+  expect_error(with("dp: 0.01\n", "dp: 0.01\nwalls: {turbulence: 1000}\n"),
+               R"(walls\.turbulence: only used with slip: coulomb)");
   expect_error(with("  - box: {min: [0, 0], max: [0.1, 0.1]}\n",
                     "  - box: {min: [0, 0], max: [0.1, 0.1]}\n    tank: {min: [0, 0], max: [1, 1]}\n"),
                R"(geometry\[1\]\.tank: conflicts with 'box')");

@@ -150,5 +150,42 @@ TEST(InitialState, ParticlesOutsideTheDomainAreAnError) {
   }
 }
 
+// perturbation: each coordinate of a moving particle moved by less than a dp, walls not
+// at all; the same seed gives the same positions, another seed others.
+TEST(InitialState, PerturbationMovesTheMovingParticlesOnlyAndFollowsTheSeed) {
+  const CaseConfig plain = read_case_text(kCase, "c.yaml");
+  const auto with = [](const std::string& seed) {
+    return build_initial_state<2>(
+        read_case_text(kCase, "c.yaml", {"perturbation.amplitude=0.01", "perturbation.seed=" + seed}));
+  };
+  const InitialState<2> ref = build_initial_state<2>(plain);
+  const InitialState<2> a = with("7"), b = with("7"), c = with("8");
+  ASSERT_EQ(a.particles.size(), ref.particles.size());
+  double largest = 0, moved_walls = 0, differ = 0;
+  for (std::size_t i = 0; i < ref.particles.size(); ++i) {
+    const Vec<2> d = a.particles.x[i] - ref.particles.x[i];
+    if (ref.particles.phase[i] == Phase::Boundary) {
+      moved_walls = std::max(moved_walls, d.cwiseAbs().maxCoeff());
+      continue;
+    }
+    largest = std::max(largest, d.cwiseAbs().maxCoeff());
+    EXPECT_EQ(a.particles.x[i], b.particles.x[i]);
+    differ = std::max(differ, (a.particles.x[i] - c.particles.x[i]).cwiseAbs().maxCoeff());
+  }
+  EXPECT_EQ(moved_walls, 0.0);
+  EXPECT_LE(largest, 0.01 * 0.01);       // amplitude times dp
+  EXPECT_GT(largest, 0.9 * 0.01 * 0.01);  // 200 uniform draws reach near the bound
+  EXPECT_GT(differ, 0.0);
+}
+
+TEST(InitialState, PerturbationAmplitudeOutOfRangeIsAnError) {
+  try {
+    read_case_text(kCase, "c.yaml", {"perturbation.amplitude=0.5", "perturbation.seed=1"});
+    FAIL() << "no error";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("perturbation.amplitude"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace df
