@@ -21,7 +21,11 @@ class NeighbourList {
       : domain_(domain), support2_(support * support), skin_(skin), periodic_(domain.any_periodic()) {}
 
   Real skin() const { return skin_; }
-  std::size_t entries() const { return index_.size(); }
+  std::size_t entries() const {
+    std::size_t total = 0;
+    for (const auto& b : blocks_) total += b.size();
+    return total;
+  }
   std::size_t builds() const { return builds_; }
 
   // Builds the lists for positions x, sorted by the grid's last sort_order. Pairs of two
@@ -38,8 +42,9 @@ class NeighbourList {
   // True if pred(j) holds for some listed j (within support + skin; no distance test).
   template <class Pred>
   bool any_listed(std::size_t i, Pred&& pred) const {
-    for (std::uint32_t k = offset_[i], end = offset_[i + 1]; k < end; ++k)
-      if (pred(static_cast<std::size_t>(index_[k]))) return true;
+    const std::uint32_t* list = blocks_[i >> kBlockBits].data();
+    for (std::uint32_t k = begin(i), end = offset_[i]; k < end; ++k)
+      if (pred(static_cast<std::size_t>(list[k]))) return true;
     return false;
   }
 
@@ -47,9 +52,10 @@ class NeighbourList {
   template <class Fn>
   [[gnu::flatten]] void for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
     const Vec<D> xi = x[i];
-    const std::uint32_t end = offset_[i + 1];
-    for (std::uint32_t k = offset_[i]; k < end; ++k) {
-      const std::uint32_t j = index_[k];
+    const std::uint32_t* list = blocks_[i >> kBlockBits].data();
+    const std::uint32_t end = offset_[i];
+    for (std::uint32_t k = begin(i); k < end; ++k) {
+      const std::uint32_t j = list[k];
       Vec<D> r = xi - x[j];
       if (periodic_) r = nearest_image(r);
       const Real r2 = r.squaredNorm();
@@ -58,6 +64,16 @@ class NeighbourList {
   }
 
  private:
+  // The lists are held in blocks of 2^kBlockBits consecutive particles, each block's
+  // lists one after the other in its own array: a build writes each block in one scan
+  // (no count scan before it, no copy after it), and a particle's list is in the order of
+  // its cell walk whatever the thread count. offset_[i] is where i's list ends in its
+  // block; it begins where i - 1's ends, or at 0 for a block's first particle.
+  static constexpr unsigned kBlockBits = 10;
+  std::uint32_t begin(std::size_t i) const {
+    return (i & ((std::size_t{1} << kBlockBits) - 1)) == 0 ? 0 : offset_[i - 1];
+  }
+
   Vec<D> nearest_image(Vec<D> r) const {
     for (int a = 0; a < D; ++a) {
       if (!domain_.periodic[static_cast<std::size_t>(a)]) continue;
@@ -74,8 +90,8 @@ class NeighbourList {
   Real support2_;
   Real skin_;
   bool periodic_;
-  std::vector<std::uint32_t> offset_;  // size n + 1
-  std::vector<std::uint32_t> index_;
+  std::vector<std::uint32_t> offset_;               // size n: end of each list in its block
+  std::vector<std::vector<std::uint32_t>> blocks_;  // the lists, block by block
   std::vector<Vec<D>> x_ref_;  // positions at the last build
   std::size_t builds_ = 0;
 };

@@ -10,14 +10,13 @@
 
 namespace df {
 
-// Two scans of the cells, each particle gathering its own: the first counts what each
-// particle lists (the offsets follow), the second writes each list into its place. The
-// lists are held once, with no build buffers beside them (twice the cell walk of a
-// buffered build, on builds that come every few tens of steps), and each list is in the
-// order of the cell walk whatever the thread count. A wall particle whose cells hold
-// nothing but walls lists nothing and walks nothing (most of a long flume's floor, whose
-// walk was a third of a 3-D run's time): a count of the non-wall particles before each
-// index tells, range by range.
+// One scan of the cells, block by block of consecutive particles, each particle gathering
+// its own into its block's array (which keeps its capacity from the last build, so a
+// build seldom allocates, and holds at most 1/8 spare): each list is in the order of the cell walk whatever the thread
+// count, and the lists are held once. A wall particle whose cells hold nothing but walls
+// lists nothing and walks nothing (most of a long flume's floor, whose walk was a third
+// of a 3-D run's time): a count of the non-wall particles before each index tells, range
+// by range.
 template <int D>
 template <class Wall>
 void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall) {
@@ -32,28 +31,23 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     return count == 0;
   };
   const auto skip = [&](std::size_t i, std::size_t j) { return wall(i) && wall(j); };
-  offset_.resize(n + 1);
-  offset_[0] = 0;
-  for_each_particle_balanced(n, [&](std::size_t i) {
-    std::uint32_t c = 0;
-    if (!wall(i) || !only_walls_around(i))
-      grid.for_each_neighbour(i, x, [&](std::size_t j, const Vec<D>&, Real) { c += skip(i, j) ? 0 : 1; });
-    offset_[i + 1] = c;
-  });
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    total += offset_[i + 1];
-    if (total > std::numeric_limits<std::uint32_t>::max())
-      throw std::runtime_error("neighbour list larger than 2^32 entries: use fewer particles or a smaller coefh");
-    offset_[i + 1] = static_cast<std::uint32_t>(total);
-  }
-  index_.resize(total);
-  for_each_particle_balanced(n, [&](std::size_t i) {
-    std::uint32_t k = offset_[i];
-    if (k == offset_[i + 1]) return;  // nothing to list
-    grid.for_each_neighbour(i, x, [&](std::size_t j, const Vec<D>&, Real) {
-      if (!skip(i, j)) index_[k++] = static_cast<std::uint32_t>(j);
-    });
+  constexpr std::size_t block = std::size_t{1} << kBlockBits;
+  const std::size_t nblocks = (n + block - 1) / block;
+  offset_.resize(n);
+  blocks_.resize(nblocks);
+  for_each_block_balanced(nblocks, [&](std::size_t b) {
+    std::vector<std::uint32_t>& list = blocks_[b];
+    list.clear();
+    const std::size_t end = std::min(n, (b + 1) * block);
+    for (std::size_t i = b * block; i < end; ++i) {
+      if (!wall(i) || !only_walls_around(i))
+        grid.for_each_neighbour(i, x, [&](std::size_t j, const Vec<D>&, Real) {
+          if (!skip(i, j)) list.push_back(static_cast<std::uint32_t>(j));
+        });
+      offset_[i] = static_cast<std::uint32_t>(list.size());  // 2^10 lists: far below 2^32
+    }
+    // a block that outgrew its array doubled it: give back what is more than 1/8 spare
+    if (list.capacity() > list.size() + list.size() / 8 + 1024) list.shrink_to_fit();
   });
   x_ref_ = x;
   ++builds_;

@@ -49,6 +49,14 @@ void for_each_particle_balanced(std::size_t n, Fn&& fn) {
   for (std::ptrdiff_t i = 0; i < count; ++i) fn(static_cast<std::size_t>(i));
 }
 
+// fn(b) for blocks b = 0..n-1 of uneven cost, one block at a time per thread.
+template <class Fn>
+void for_each_block_balanced(std::size_t n, Fn&& fn) {
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t b = 0; b < count; ++b) fn(static_cast<std::size_t>(b));
+}
+
 // Largest value of fn(i); `init` if n == 0. max is exact, so any order gives the same.
 template <class T, class Fn>
 T reduce_max(std::size_t n, T init, Fn&& fn) {
