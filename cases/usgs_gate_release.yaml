@@ -3,6 +3,12 @@
 # data: tests/data/usgs_flume_SGM_rough_x32m.csv and _x66m.csv (Iverson et al. 2010).
 # Compare: scripts/compare_flume.py runs/usgs_gate_release (docs/validation.md).
 #
+# The model (docs/model.md; every parameter and its source: docs/validation.md): the bed
+# a Coulomb friction law at the measured basal friction angle with Voellmy's resistance
+# (xi, the one fitted parameter), the debris's pore pressure evolving by D-Claw's
+# dilatancy and drainage with George & Iverson's (2014) measured SGM values, Table 1's
+# viscosity. Converged: dp 0.1 and 0.05 within 1.6 % in arrival (docs/validation.md).
+#
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw
 # set-up: the hopper polygon, a vertical gate face, 31 degrees to x = 78 m, then a
@@ -11,31 +17,34 @@
 name: usgs_gate_release
 description: USGS flume gate release, 9.9 m^3 SGM, rigid bed
 dimension: 2
-dp: 0.1                                  # validated at 0.1 (2-D); docs/validation.md
+dp: 0.05                                 # 3.5 min on 2 cores in 2-D; docs/validation.md
 domain: {min: [-6.0, -1.8, -1.0], max: [100.0, 1.8, 10.5]}
 gravity: [5.0525, 0.0, -8.4088]          # 9.81 (sin 31, 0, -cos 31)
 materials:
-  debris:                                # SGM: Table 1's debris, recalibrated (docs/validation.md)
-    density: 1650
+  debris:                                # SGM (George & Iverson 2014, Table 2; the paper's Table 1)
+    density: 2076                        # rho_s m0 + rho_f (1 - m0): 2700, 1100, m0 = 0.61
     rheology: hbp
-    # calibrated against the arrival times at 32 and 66 m (2-D, dp = 0.1); Table 1's
-    # 0.02 m^2/s goes with a wall that lets the flow slip, which ours does not
-    viscosity: 0.005
+    viscosity: 0.02                      # Table 1
     m: 100
     n: 1
-    # the pore fluid carries most of the weight: the measured basal pore pressure is
-    # 0.9 to 0.95 of the normal stress while the flow passes
-    yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0, pore_pressure_ratio: 0.95}
+    yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0}
+    # sigma' and m of each particle, from a hydrostatic start: GI14's measured values
+    # (the defaults: m0 0.61, m_crit 0.64, k0 2.5e-11 m^2, mu_f 0.005 Pa s, ...)
+    pore_pressure: {column: 0.5}
     mu_max: 2000
 time:
   end: 20.0
   output_interval: 0.5
 numerics:
   cfl: 0.2
-  integrator: symplectic
+  integrator: verlet                     # one evaluation a step
   expected_max_speed: 12
   viscosity: {model: laminar}
   boundary: extrapolated                 # wall pressure from the flow (docs/model.md, "Walls")
+walls:
+  slip: coulomb
+  friction_angle: 40.7                   # the rough bed's, measured (GI14 Table 2)
+  turbulence: 1200                       # Voellmy's xi (m/s^2), fitted to the arrivals at 32 and 66 m
 diagnostics:
   interval: 0.02
   gauges: [2, 32, 66, 90]

@@ -8,9 +8,14 @@ modelled side by side:
   - arrival time: the first time the flow thickness exceeds 1 cm for 0.05 s;
   - peak thickness and its time;
   - the RMS difference of h(t) over the passage of the flow (from the measured arrival
-    to 10 s after it).
+    to 10 s after it);
+  - the front's position at 4, 6, 8 and 10 s;
+  - the basal pore-pressure ratio p_b/sigma in each of the four seconds after arrival
+    (measured and modelled each after its own arrival: the mean of pbed over the mean of
+    sigma in the second), where the run has the columns sigma_<x> and pbed_<x>.
 With --plots it writes flow_thickness_x32m.png and flow_thickness_x66m.png (runs against
-the data's mean and standard-deviation band) and front_position.png (x(t) of all runs).
+the data's mean and standard-deviation band), front_position.png (x(t) of all runs) and
+pore_pressure_ratio.png (the one-second means).
 The modelled h(t) is first averaged over a centred window of --smooth seconds (0.25 by
 default): the measured series is the mean of 28 experiments, smooth, while a single
 particle run at coarse resolution flickers as clumps of particles cross the gauge.
@@ -48,6 +53,33 @@ def read_data(data_dir, x):
         for n, v in zip(names, line.strip().split(",")):
             cols[n].append(float(v))
     return cols["t_s"], cols["h_m"], cols["sd_h_m"]
+
+
+def read_data_pressures(data_dir, x):
+    path = os.path.join(data_dir, "usgs_flume_SGM_rough_x%dm.csv" % x)
+    rows = [l for l in open(path) if not l.startswith("#")]
+    names = rows[0].strip().split(",")
+    if "sigma_kPa" not in names or "pbed_kPa" not in names:
+        return None
+    cols = {n: [] for n in names}
+    for line in rows[1:]:
+        for n, v in zip(names, line.strip().split(",")):
+            cols[n].append(float(v))
+    return cols["t_s"], cols["sigma_kPa"], cols["pbed_kPa"]
+
+
+RATIO_SECONDS = 4
+FRONT_TIMES = [4, 6, 8, 10]
+
+
+def ratio_means(t, sigma, pbed, start):
+    """p_b/sigma in each of the RATIO_SECONDS seconds after start: mean pbed / mean sigma."""
+    out = []
+    for k in range(RATIO_SECONDS):
+        idx = [i for i in range(len(t)) if start + k <= t[i] < start + k + 1]
+        s_ = sum(sigma[i] for i in idx)
+        out.append(sum(pbed[i] for i in idx) / s_ if idx and s_ > 0 else math.nan)
+    return out
 
 
 def read_run(run):
@@ -118,6 +150,9 @@ def member_columns(run):
         if name not in rows[0]:
             fail("%s: diagnostics.csv has no column %s (add %d to diagnostics.gauges)" % (run, name, x))
         cols[name] = column(rows, name)
+        for extra in ("sigma_%d" % x, "pbed_%d" % x):
+            if extra in rows[0]:
+                cols[extra] = column(rows, extra)
     return cols
 
 
@@ -128,8 +163,9 @@ def ensemble_columns(runs):
     members = [member_columns(r) for r in runs]
     end = min(m["time"][-1] for m in members)
     t = [tt for tt in members[0]["time"] if tt <= end]
+    keys = [k for k in members[0] if all(k in m for m in members)]
     return {k: ([sum(interp(m["time"], m[k], tt) for m in members) / len(members) for tt in t] if k != "time" else t)
-            for k in members[0]}
+            for k in keys}
 
 
 def compare(run, data_dir, width, cols=None):
@@ -149,6 +185,11 @@ def compare(run, data_dir, width, cols=None):
             "h": h, "data": (td, hd, sd),
             "arrival": (a_m, a_s), "peak": (hd[k_m], h[k_s]), "peak_time": (td[k_m], t[k_s]), "rms": rms,
         }
+        pressures = read_data_pressures(data_dir, x)
+        if pressures and "sigma_%d" % x in cols and not math.isnan(a_s):
+            tp, sp, pp = pressures
+            out["gauges"][x]["ratio"] = (ratio_means(tp, sp, pp, a_m),
+                                         ratio_means(t, cols["sigma_%d" % x], cols["pbed_%d" % x], a_s))
     return out
 
 
@@ -162,6 +203,14 @@ def report(results):
             (am, asim), (pm, ps), (tm, ts) = g["arrival"], g["peak"], g["peak_time"]
             lines.append("  x=%-4d  %6.2f  %6.2f %+5.0f%%   %6.3f  %6.3f %+5.0f%%   %6.2f  %6.2f     %.3f" % (
                 x, am, asim, 100 * (asim - am) / am, pm, ps, 100 * (ps - pm) / pm, tm, ts, g["rms"]))
+        fronts = [(T, interp(r["t"], r["front"], T)) for T in FRONT_TIMES if T <= r["t"][-1]]
+        if fronts:
+            lines.append("  front: " + ", ".join("%.1f m at %g s" % (xf, T) for T, xf in fronts))
+        for x, g in r["gauges"].items():
+            if "ratio" in g:
+                m, s_ = g["ratio"]
+                lines.append("  x=%-4d  p_b/sigma in seconds 1-%d after arrival: measured %s, model %s" % (
+                    x, RATIO_SECONDS, " ".join("%.2f" % v for v in m), " ".join("%.2f" % v for v in s_)))
     return "\n".join(lines)
 
 
@@ -187,6 +236,31 @@ def plots(results, out_dir, labels):
         fig.tight_layout()
         fig.savefig(os.path.join(out_dir, "flow_thickness_x%dm.png" % x), dpi=110)
         plt.close(fig)
+    if any("ratio" in g for r in results for g in r["gauges"].values()):
+        fig, axes = plt.subplots(1, len(GAUGES), figsize=(9, 3.8), sharey=True)
+        seconds = [k + 0.5 for k in range(RATIO_SECONDS)]
+        for ax, x in zip(axes, GAUGES):
+            shown = False
+            for r, label in zip(results, labels):
+                g = r["gauges"][x]
+                if "ratio" not in g:
+                    continue
+                if not shown:
+                    ax.plot(seconds, g["ratio"][0], "ks-", lw=2, label="measured")
+                    shown = True
+                ax.plot(seconds, g["ratio"][1], "o--", lw=1.2, label=label)
+            ax.set_title("x = %d m" % x)
+            ax.set_xlabel("second after the arrival")
+            ax.set_xticks(seconds)
+            ax.set_xticklabels(["%d" % (k + 1) for k in range(RATIO_SECONDS)])
+            ax.set_ylim(0, 1.15)
+            ax.grid(alpha=0.3)
+        axes[0].set_ylabel("basal pore pressure / normal stress")
+        axes[-1].legend(fontsize=7)
+        fig.suptitle("basal pore-pressure ratio, one-second means after each one's arrival")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out_dir, "pore_pressure_ratio.png"), dpi=110)
+        plt.close(fig)
     fig, ax = plt.subplots(figsize=(8, 4))
     for r, label in zip(results, labels):
         ax.plot(r["t"], r["front"], lw=1.5, label=label)
@@ -207,6 +281,9 @@ def main():
     ap.add_argument("--plots")
     ap.add_argument("--labels")
     ap.add_argument("--smooth", type=float, default=0.25, help="moving-average window for the model (s)")
+    ap.add_argument("--peaks-at", nargs="+", type=int, metavar="X",
+                    help="--check the peak thickness at these gauges only (a run that ends before a "
+                         "gauge's passage does); arrivals are checked at every gauge")
     ap.add_argument("--ensemble", action="store_true",
                     help="the runs are members of one ensemble: compare the mean of their series")
     ap.add_argument("--check", nargs=2, type=float, metavar=("ARRIVAL", "PEAK"),
@@ -232,7 +309,10 @@ def main():
         bad = []
         for r in results:
             for x, g in r["gauges"].items():
-                for what, (m, s_), limit in [("arrival", g["arrival"], args.check[0]), ("peak", g["peak"], args.check[1])]:
+                checks = [("arrival", g["arrival"], args.check[0])]
+                if args.peaks_at is None or x in args.peaks_at:
+                    checks.append(("peak", g["peak"], args.check[1]))
+                for what, (m, s_), limit in checks:
                     err = (s_ - m) / m
                     if not abs(err) <= limit:
                         bad.append("%s x = %d m: %s off by %+.0f %% (limit %.0f %%)" % (r["run"], x, what, 100 * err, 100 * limit))
@@ -240,7 +320,9 @@ def main():
             print("FAIL: " + b)
         if bad:
             sys.exit(1)
-        print("all arrival times within %.0f %% and peak thicknesses within %.0f %%" % (100 * args.check[0], 100 * args.check[1]))
+        where = "" if args.peaks_at is None else " (at x = %s m)" % ", ".join(str(x) for x in args.peaks_at)
+        print("all arrival times within %.0f %% and peak thicknesses%s within %.0f %%" % (
+            100 * args.check[0], where, 100 * args.check[1]))
 
 
 if __name__ == "__main__":

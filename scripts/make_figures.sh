@@ -4,7 +4,8 @@
 #   scripts/make_figures.sh poiseuille          Bingham channel profile, two resolutions
 #   scripts/make_figures.sh slump               yield-stress deposit
 #   scripts/make_figures.sh static_bed          bed on a 31 degree slope, with and without the phase change
-#   scripts/make_figures.sh flume_gate [DP]     USGS gate release against the gauges (default dp 0.1)
+#   scripts/make_figures.sh flume_gate [DP]     USGS gate release against the gauges (default dp 0.05)
+#   scripts/make_figures.sh flume_convergence [DP...]  the gate release at dp 0.1, 0.05, 0.025 (or the DPs given), to 12 s
 #   scripts/make_figures.sh flume_fronts [DP]   rigid, dry and wet beds: fronts (the paper's Fig. 6)
 #   scripts/make_figures.sh saturation_sweep    wet bed at S = 0, 0.25, 0.5, 0.6, 0.7, 0.75, 1
 # Runs go to runs/figures/, figures to docs/figures/. Build first (scripts/setup.sh).
@@ -45,9 +46,20 @@ case "${1:-}" in
       --set diagnostics.interval=0.05
     plot static_bed "$runs" "$figs" ;;
   flume_gate)
-    dp=${2:-0.1}
+    dp=${2:-0.05}
     run gate_dp$dp cases/usgs_gate_release.yaml --set dp=$dp --set time.end=20 --set output.vtk=false
     /usr/bin/python3 scripts/compare_flume.py "$runs/gate_dp$dp" --plots "$figs/flume_gate_dp$dp" ;;
+  flume_convergence)
+    shift
+    dps=("${@:-0.1 0.05 0.025}")
+    read -r -a dps <<<"${dps[*]}"
+    dirs=() labels=()
+    for dp in "${dps[@]}"; do
+      run gate_dp$dp cases/usgs_gate_release.yaml --set dp=$dp --set time.end=12 --set output.vtk=false
+      dirs+=("$runs/gate_dp$dp") labels+=("dp $dp")
+    done
+    /usr/bin/python3 scripts/compare_flume.py "${dirs[@]}" --labels "$(IFS=,; echo "${labels[*]}")" \
+      --plots "$figs/flume_convergence" ;;
   flume_fronts)
     dp=${2:-0.1}
     for bed in rigid dry; do
@@ -64,6 +76,6 @@ case "${1:-}" in
     done
     plot sweep "$runs" "$figs" ;;
   *)
-    sed -n '2,12p' "$0"
+    sed -n '2,11p' "$0"
     exit 2 ;;
 esac

@@ -1,9 +1,13 @@
-# The gate-release case (rigid bed) against the USGS gauges at 32 and 66 m: arrival
-# times within 10 % and peak flow thickness within 30 % (issue 5's acceptance).
+# The gate-release case (rigid bed; cases/usgs_gate_release.yaml at its dp, 0.05 m, where
+# it is converged within 1.6 % of dp 0.1 in arrival) against the USGS gauges, to 8 s (past
+# the 66 m arrival): arrival times at 32 and 66 m within 10 % and the peak flow thickness
+# at 32 m within 25 % (issue 11's acceptance). The 66 m peak comes after 8 s and moves by
+# up to 20 points between runs that differ by a perturbation of 1e-6 dp (its ensemble is
+# in docs/validation.md); the arrivals and the 32 m peak move by under 0.5 and 2 points.
 include(${CMAKE_CURRENT_LIST_DIR}/../run_checked.cmake)
 set(run ${OUT}/gate_release)
 file(REMOVE_RECURSE ${run})
 run_checked(WHAT "the run" COMMAND ${BIN} run ${SOURCE}/cases/usgs_gate_release.yaml --out ${run} --quiet
-                                   --set time.end=11)
+                                   --set time.end=8 --set output.vtk=false)
 run_checked(WHAT "the comparison with the data" SHOW
-            COMMAND ${PYTHON} ${SOURCE}/scripts/compare_flume.py ${run} --check 0.10 0.30)
+            COMMAND ${PYTHON} ${SOURCE}/scripts/compare_flume.py ${run} --check 0.10 0.25 --peaks-at 32)

@@ -1,13 +1,16 @@
 // The debris's evolving pore pressure in the solver (pore_pressure, rheology/pore_pressure.hpp):
 // the released debris starts with hydrostatic pore fluid, sigma' = (1 - rho_f/rho) p, so
 // after the first steps its pore-pressure ratio, which the Mohr-Coulomb yield and the
-// basal friction use, is rho_f / rho = 1100/1650 = 0.667 (tolerance 0.005: the pressure
-// moves a little in two steps while sigma' is held, undrained). Later the ratio moves
-// with the pressure (undrained loading), the shear (dilatancy) and drainage; the
-// constant-ratio case keeps its 0.95.
+// basal friction use, is rho_f / rho = 1100/2076 = 0.530 on the gate release (tolerance
+// 0.005: the pressure moves a little in two steps while sigma' is held, undrained), and
+// 1100/1650 = 0.667 with Table 1's density. Later the ratio moves with the pressure
+// (undrained loading), the shear (dilatancy) and drainage; the entrainment cases'
+// constant ratio stays 0.95.
 #include "sim_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace df {
 namespace {
@@ -24,16 +27,18 @@ double mean_debris_lambda(const Particles<2>& P) {
 }
 
 TEST(PorePressure, ReleasedDebrisStartsHydrostatic) {
-  const std::vector<std::string> pore = {"materials.debris.yield.pore_pressure_ratio=0",
-                                         "materials.debris.pore_pressure.column=0.5"};
-  const CaseConfig cfg = test::load_case(test::source_path("cases/usgs_gate_release.yaml"), pore);
-  Simulation<2> sim(cfg);
-  for (int k = 0; k < 2; ++k) sim.step();
-  const double lambda = mean_debris_lambda(sim.particles());
-  std::printf("evolving: mean pore-pressure ratio of the debris %.4f at t = %.3f s\n", lambda, sim.time());
-  EXPECT_NEAR(lambda, 1100.0 / 1650.0, 0.005);
+  for (const char* density : {"2076", "1650"}) {
+    const CaseConfig cfg = test::load_case(test::source_path("cases/usgs_gate_release.yaml"),
+                                           {"dp=0.1", std::string("materials.debris.density=") + density});
+    Simulation<2> sim(cfg);
+    for (int k = 0; k < 2; ++k) sim.step();
+    const double lambda = mean_debris_lambda(sim.particles());
+    std::printf("evolving, rho %s: mean pore-pressure ratio of the debris %.4f at t = %.3f s\n", density, lambda,
+                sim.time());
+    EXPECT_NEAR(lambda, 1100.0 / std::stod(density), 0.005);
+  }
 
-  const CaseConfig constant = test::load_case(test::source_path("cases/usgs_gate_release.yaml"));
+  const CaseConfig constant = test::load_case(test::source_path("cases/usgs_entrainment_rigid.yaml"));
   Simulation<2> sim2(constant);
   for (int k = 0; k < 2; ++k) sim2.step();
   EXPECT_NEAR(mean_debris_lambda(sim2.particles()), 0.95, 1e-12);
