@@ -7,7 +7,8 @@
 # a Coulomb friction law at the measured basal friction angle with Voellmy's resistance
 # (xi, the one fitted parameter), the debris's pore pressure evolving by D-Claw's
 # dilatancy and drainage with George & Iverson's (2014) measured SGM values, Table 1's
-# viscosity. Converged: dp 0.1 and 0.05 within 1.6 % in arrival (docs/validation.md).
+# viscosity. dp 0.1 and 0.05 within 1.6 % in arrival, 0.025 3.4-3.8 % earlier still
+# (docs/validation.md: not yet converged to the 3 % aimed at).
 #
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw
@@ -17,7 +18,7 @@
 name: usgs_gate_release
 description: USGS flume gate release, 9.9 m^3 SGM, rigid bed
 dimension: 2
-dp: 0.05                                 # 3.5 min on 2 cores in 2-D; docs/validation.md
+dp: 0.05                                 # about 4 minutes on 2 cores in 2-D; docs/validation.md
 domain: {min: [-6.0, -1.8, -1.0], max: [100.0, 1.8, 10.5]}
 gravity: [5.0525, 0.0, -8.4088]          # 9.81 (sin 31, 0, -cos 31)
 materials:

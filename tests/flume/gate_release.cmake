@@ -1,5 +1,5 @@
-# The gate-release case (rigid bed; cases/usgs_gate_release.yaml at its dp, 0.05 m, where
-# it is converged within 1.6 % of dp 0.1 in arrival) against the USGS gauges, to 8 s (past
+# The gate-release case (rigid bed; cases/usgs_gate_release.yaml at its dp, 0.05 m, within
+# 1.6 % of dp 0.1 and 3.6 % of dp 0.025 in arrival) against the USGS gauges, to 8 s (past
 # the 66 m arrival): arrival times at 32 and 66 m within 10 % and the peak flow thickness
 # at 32 m within 25 % (issue 11's acceptance). The 66 m peak comes after 8 s and moves by
 # up to 20 points between runs that differ by a perturbation of 1e-6 dp (its ensemble is
