@@ -5,15 +5,13 @@
 #include "core/parallel.hpp"
 
 #include <algorithm>
-#include <limits>
-#include <stdexcept>
 
 namespace df {
 
 // One scan of the cells, block by block of consecutive particles, each particle gathering
 // its own into its block's array (which keeps its capacity from the last build, so a
-// build seldom allocates, and holds at most 1/8 spare): each list is in the order of the cell walk whatever the thread
-// count, and the lists are held once. A wall particle whose cells hold nothing but walls
+// build seldom allocates, and holds at most 1/8 spare): each list is in the order of the
+// cell walk whatever the thread count, and the lists are held once. A wall particle whose cells hold nothing but walls
 // lists nothing and walks nothing (most of a long flume's floor, whose walk was a third
 // of a 3-D run's time): a count of the non-wall particles before each index tells, range
 // by range.

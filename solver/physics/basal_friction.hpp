@@ -1,9 +1,11 @@
 // Coulomb friction on the walls (walls.slip: coulomb; docs/model.md, "Walls"): a basal
 // traction tau_b = (1 - lambda) sigma_n tan(phi_bed) against the slip, for a rough bed
 // whose strength does not depend on the particle spacing (D-Claw's basal friction, George
-// & Iverson 2014, without its dilatancy term). sigma_n, the normal stress at the wall, is
-// the mean over the particle's wall pairs of (p_i + p_j)/2, weighted by V_j |grad W_ij|:
-// on a lattice the pairs' midpoints average to the wall's surface, so a hydrostatic
+// & Iverson 2014, without its dilatancy term), plus with walls.turbulence xi Voellmy's
+// resistance rho g |u_t|^2 / xi (the hazard models' velocity-squared basal drag, on the
+// particle's own slip u_t). sigma_n, the normal stress at the wall, is the mean over the
+// particle's wall pairs of (p_i + p_j)/2, weighted by V_j |grad W_ij|: on a lattice the
+// pairs' midpoints average to the wall's surface, so a hydrostatic
 // layer gets the pressure at its base (its own p_i is that of half a spacing up or more).
 //
 // Each moving particle i near a wall takes the traction over its share of the wall's
