@@ -42,7 +42,7 @@ def fail(message):
     sys.exit(2)
 
 
-def read_data(data_dir, x):
+def read_data_columns(data_dir, x):
     path = os.path.join(data_dir, "usgs_flume_SGM_rough_x%dm.csv" % x)
     if not os.path.exists(path):
         fail("no measured data at %s" % path)
@@ -52,19 +52,18 @@ def read_data(data_dir, x):
     for line in rows[1:]:
         for n, v in zip(names, line.strip().split(",")):
             cols[n].append(float(v))
+    return cols
+
+
+def read_data(data_dir, x):
+    cols = read_data_columns(data_dir, x)
     return cols["t_s"], cols["h_m"], cols["sd_h_m"]
 
 
 def read_data_pressures(data_dir, x):
-    path = os.path.join(data_dir, "usgs_flume_SGM_rough_x%dm.csv" % x)
-    rows = [l for l in open(path) if not l.startswith("#")]
-    names = rows[0].strip().split(",")
-    if "sigma_kPa" not in names or "pbed_kPa" not in names:
+    cols = read_data_columns(data_dir, x)
+    if "sigma_kPa" not in cols or "pbed_kPa" not in cols:
         return None
-    cols = {n: [] for n in names}
-    for line in rows[1:]:
-        for n, v in zip(names, line.strip().split(",")):
-            cols[n].append(float(v))
     return cols["t_s"], cols["sigma_kPa"], cols["pbed_kPa"]
 
 

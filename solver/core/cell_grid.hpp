@@ -38,8 +38,9 @@ class CellGrid {
   template <class Fn>
   [[gnu::flatten]] void for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const;
 
-  // fn(begin, end) for the index range of each cell around cell ci (ci's own included),
-  // in the order for_each_neighbour visits them; empty cells too.
+  // fn(begin, end, shift) for the index range of each cell around cell ci (ci's own
+  // included), empty cells too, with the periodic image shift to add to a position in ci:
+  // the one walk over the 3^D cells, which for_each_neighbour runs on.
   template <class Fn>
   void for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const;
 
@@ -84,41 +85,6 @@ class CellGrid {
 template <int D>
 template <class Fn>
 void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const {
-  constexpr int kRows = D == 2 ? 3 : 9;
-  for (int row = 0; row < kRows; ++row) {
-    std::array<int, D> c = ci;
-    bool skip = false;
-    int rest = row;
-    for (int a = 1; a < D && !skip; ++a) {
-      const int off = rest % 3 - 1;
-      rest /= 3;
-      int k = ci[a] + off;
-      if (k < 0 || k >= n_[a]) {
-        skip = !domain_.periodic[a];
-        k = k < 0 ? k + n_[a] : k - n_[a];
-      }
-      c[a] = k;
-    }
-    if (skip) continue;
-    for (int off = -1; off <= 1; ++off) {
-      int k = ci[0] + off;
-      if (k < 0 || k >= n_[0]) {
-        if (!domain_.periodic[0]) continue;
-        k = k < 0 ? k + n_[0] : k - n_[0];
-      }
-      c[0] = k;
-      const std::uint32_t r = rank_[linear(c)];
-      fn(cell_start_[r], cell_start_[r + 1]);
-    }
-  }
-}
-
-template <int D>
-template <class Fn>
-void CellGrid<D>::for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
-  const Vec<D>& xi = x[i];
-  const std::array<int, D> ci = cell_of(xi);
-  const int n0 = n_[0];
   constexpr int kRows = D == 2 ? 3 : 9;  // combinations of offsets along axes 1..D-1
   for (int row = 0; row < kRows; ++row) {
     std::array<int, D> c = ci;
@@ -145,16 +111,25 @@ void CellGrid<D>::for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x
     for (int off = -1; off <= 1; ++off) {
       int k = ci[0] + off;
       Vec<D> s = shift;
-      if (k < 0 || k >= n0) {
+      if (k < 0 || k >= n_[0]) {
         if (!domain_.periodic[0]) continue;
         s[0] = k < 0 ? L0 : -L0;
-        k = k < 0 ? k + n0 : k - n0;
+        k = k < 0 ? k + n_[0] : k - n_[0];
       }
       c[0] = k;
       const std::uint32_t r = rank_[linear(c)];
-      visit_range(i, Vec<D>(xi + s), x, cell_start_[r], cell_start_[r + 1], fn);
+      fn(cell_start_[r], cell_start_[r + 1], s);
     }
   }
+}
+
+template <int D>
+template <class Fn>
+void CellGrid<D>::for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
+  const Vec<D>& xi = x[i];
+  for_each_neighbour_range(cell_of(xi), [&](std::uint32_t begin, std::uint32_t end, const Vec<D>& shift) {
+    visit_range(i, Vec<D>(xi + shift), x, begin, end, fn);
+  });
 }
 
 }  // namespace df

@@ -25,7 +25,7 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
   const auto only_walls_around = [&](std::size_t i) {
     std::uint32_t count = 0;
     grid.for_each_neighbour_range(grid.cell_of(x[i]),
-                                  [&](std::uint32_t b, std::uint32_t e) { count += others[e] - others[b]; });
+                                  [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) { count += others[e] - others[b]; });
     return count == 0;
   };
   const auto skip = [&](std::size_t i, std::size_t j) { return wall(i) && wall(j); };

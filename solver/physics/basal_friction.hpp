@@ -121,8 +121,9 @@ struct BasalFriction {
     const Vec<D> slip = v - v.dot(n) * n;
     const Real sigma = normal_stress(wall);  // sigma_n
     const Real effective = sigma_eff >= 0 ? std::min(sigma_eff, sigma) : (1.0 - lambda) * sigma;
-    const Real traction = effective * tan_phi_surface + rho * g_over_xi * slip.squaredNorm();  // tau_b
-    return -(traction * area * inv_phi0 / rho) / std::sqrt(slip.squaredNorm() + slip_speed2) * slip;
+    const Real slip2 = slip.squaredNorm();
+    const Real traction = effective * tan_phi_surface + rho * g_over_xi * slip2;  // tau_b
+    return -(traction * area * inv_phi0 / rho) / std::sqrt(slip2 + slip_speed2) * slip;
   }
 };
 
