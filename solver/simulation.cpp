@@ -3,6 +3,7 @@
 #include "core/format.hpp"
 #include "core/neighbour_list_impl.hpp"
 #include "core/parallel.hpp"
+#include "physics/flow_columns.hpp"
 #include "physics/force_pass.hpp"
 #include "physics/integrators.hpp"
 #include "physics/operators.hpp"
@@ -169,6 +170,15 @@ void Simulation<D>::compute_forces() {
   if (stress_erosion()) {
     bed_force_.resize(P_.size());
     set.bed_force = &bed_force_;
+  }
+  if (friction_.g_over_xi > 0 && cfg_.walls.turbulence_column > 0) {  // Voellmy on the depth-averaged speed
+    const FlowColumns<D> cols(grid_.domain(), cfg_.walls.turbulence_column);
+    column_mean_velocity(P_, cols, column_velocity_, column_volume_);
+    voellmy_speed2_.resize(P_.size());
+    for_each_particle(P_.size(), [&](std::size_t i) {
+      voellmy_speed2_[i] = moves(P_.phase[i]) ? column_velocity_[cols.of(P_.x[i])].squaredNorm() : 0.0;
+    });
+    set.voellmy_speed2 = &voellmy_speed2_;
   }
   force_pass(P_, nlist_, kernel_, materials_, set, gravity_, grid_.domain());
 }

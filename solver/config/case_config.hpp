@@ -112,6 +112,9 @@ struct WallConfig {
   Real friction_angle = 0;  // phi_bed (degrees), Coulomb
   Real slip_speed = 0.01;   // m/s: below this slip speed the friction's direction is regularised
   Real turbulence = 0;      // Voellmy's xi (m/s^2): a resistance rho g |u|^2 / xi besides the friction; 0 = none
+  // > 0: Voellmy's |u| is the depth-averaged speed of the flow's column of this width (m,
+  // along x and y), as in the depth-averaged models; 0: each particle's own slip
+  Real turbulence_column = 0;
 };
 
 // Stops a run that is blowing up, before it fills the disk with NaNs.

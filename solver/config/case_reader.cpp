@@ -135,12 +135,15 @@ void read_walls(YamlMap& root, CaseConfig& c) {
     wc.friction_angle = w.real("friction_angle", std::nullopt, Range::between(0, 89));
     wc.slip_speed = w.real("slip_speed", 0.01, Range::positive());
     wc.turbulence = w.real("turbulence", 0.0, Range::non_negative());
+    wc.turbulence_column = w.real("turbulence_column", 0.0, Range::non_negative());
+    if (wc.turbulence_column > 0 && wc.turbulence == 0)
+      w.fail("turbulence_column", "only used with turbulence (Voellmy's xi) > 0");
     if (c.numerics.boundary != BoundaryModel::Extrapolated)
       w.fail("slip",
              "coulomb needs numerics.boundary: extrapolated (the friction's normal stress is the pressure "
              "the flow puts on the wall)");
   } else {
-    for (const char* key : {"friction_angle", "slip_speed", "turbulence"})
+    for (const char* key : {"friction_angle", "slip_speed", "turbulence", "turbulence_column"})
       if (w.has(key)) w.fail(key, "only used with slip: coulomb");
   }
   w.finish();

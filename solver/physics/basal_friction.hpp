@@ -2,8 +2,11 @@
 // traction tau_b = (1 - lambda) sigma_n tan(phi_bed) against the slip, for a rough bed
 // whose strength does not depend on the particle spacing (D-Claw's basal friction, George
 // & Iverson 2014, without its dilatancy term), plus with walls.turbulence xi Voellmy's
-// resistance rho g |u_t|^2 / xi (the hazard models' velocity-squared basal drag, on the
-// particle's own slip u_t). sigma_n, the normal stress at the wall, is the mean over the
+// resistance rho g |U|^2 / xi (the hazard models' velocity-squared basal drag): U the
+// depth-averaged velocity of the particle's column with walls.turbulence_column > 0 (the
+// law as the depth-averaged models write it: near the bed the particle's own slip is the
+// speed at half a spacing up, which moves with dp), else the particle's own slip u_t. It
+// acts against the particle's own slip, so it only ever dissipates. sigma_n, the normal stress at the wall, is the mean over the
 // particle's wall pairs of (p_i + p_j)/2, weighted by V_j |grad W_ij|: on a lattice the
 // pairs' midpoints average to the wall's surface, so a hydrostatic
 // layer gets the pressure at its base (its own p_i is that of half a spacing up or more).
@@ -111,10 +114,11 @@ struct BasalFriction {
   // pore pressure evolves, its effective pressure sigma_eff >= 0 stands in for (1 - lambda)
   // sigma_n: the grains' share of the wall's normal stress is min(sigma', sigma_n), linear
   // in the smooth sigma' (lambda = 1 - sigma'/p with the particle's noisy p would bias it).
-  // sigma_eff < 0: use lambda. Zero away from walls.
+  // sigma_eff < 0: use lambda. speed2 >= 0: |U|^2 of Voellmy's term (the column's
+  // depth-averaged speed), < 0: the particle's own slip. Zero away from walls.
   template <int D>
   Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho, Real tan_phi_surface,
-                      Real sigma_eff) const {
+                      Real sigma_eff, Real speed2 = -1) const {
     const Real area = wall.g.norm();  // wall area per unit volume, times phi0
     if (area <= 0 || wall.weight <= 0) return Vec<D>::Zero();
     const Vec<D> n = -wall.g / area;  // out of the wall
@@ -122,7 +126,7 @@ struct BasalFriction {
     const Real sigma = normal_stress(wall);  // sigma_n
     const Real effective = sigma_eff >= 0 ? std::min(sigma_eff, sigma) : (1.0 - lambda) * sigma;
     const Real slip2 = slip.squaredNorm();
-    const Real traction = effective * tan_phi_surface + rho * g_over_xi * slip2;  // tau_b
+    const Real traction = effective * tan_phi_surface + rho * g_over_xi * (speed2 >= 0 ? speed2 : slip2);  // tau_b
     return -(traction * area * inv_phi0 / rho) / std::sqrt(slip2 + slip_speed2) * slip;
   }
 };

@@ -51,6 +51,9 @@ struct ForceSettings {
   // static bed (zero for the others): along the bed (x, and y in 3-D) the reaction of its
   // friction, in z the normal force sigma_n times its share of the bed's area
   std::vector<Vec<D>>* bed_force = nullptr;
+  // when set (walls.turbulence_column > 0), |U|^2 of Voellmy's resistance for each
+  // particle: its column's depth-averaged speed squared (physics/flow_columns.hpp)
+  const std::vector<Real>* voellmy_speed2 = nullptr;
 };
 
 template <int D>
@@ -166,9 +169,10 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           });
           if (friction.on && mobile_i) {
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
-            acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i, friction.tan_phi, sigma_eff);
+            const Real speed2 = set.voellmy_speed2 ? (*set.voellmy_speed2)[i] : -1.0;
+            acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i, friction.tan_phi, sigma_eff, speed2);
             const Real tan_bed = mi.surface_tan_phi > 0 ? mi.surface_tan_phi : friction.tan_phi;
-            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, P.lambda[i], rho_i, tan_bed, sigma_eff);
+            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, P.lambda[i], rho_i, tan_bed, sigma_eff, speed2);
             acc += a_bed;
             if (bed_force) {  // the friction's reaction along the bed, the normal force into it
               (*bed_force)[i] = -P.mass[i] * a_bed;

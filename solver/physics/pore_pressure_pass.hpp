@@ -9,6 +9,7 @@
 #include "core/domain.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "physics/flow_columns.hpp"
 #include "physics/material.hpp"
 #include "rheology/pore_pressure.hpp"
 
@@ -18,28 +19,6 @@
 
 namespace df {
 
-// Columns of width w over the domain's x (and y) range.
-template <int D>
-struct FlowColumns {
-  Real w = 1;
-  Vec<D> lo = Vec<D>::Zero();
-  std::size_t nx = 1, ny = 1;
-
-  FlowColumns(const Domain<D>& domain, Real width) : w(width), lo(domain.lo) {
-    nx = static_cast<std::size_t>(std::ceil(domain.length()[0] / w)) + 1;
-    if constexpr (D == 3) ny = static_cast<std::size_t>(std::ceil(domain.length()[1] / w)) + 1;
-  }
-  std::size_t of(const Vec<D>& x) const {
-    const auto clamp = [](Real v, std::size_t n) {
-      return static_cast<std::size_t>(std::clamp<Real>(std::floor(v), 0, static_cast<Real>(n - 1)));
-    };
-    const std::size_t i = clamp((x[0] - lo[0]) / w, nx);
-    if constexpr (D == 3) return i + nx * clamp((x[1] - lo[1]) / w, ny);
-    return i;
-  }
-  Real area() const { return D == 3 ? w * w : w; }  // per metre of width in 2-D
-};
-
 template <int D>
 void pore_pressure_pass(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& domain, Real dp,
                         Real dt, std::vector<Real>& depth) {
@@ -47,7 +26,7 @@ void pore_pressure_pass(Particles<D>& P, const std::vector<Material>& materials,
     if (!materials[k].pore) continue;
     const PorePressureConfig& c = *materials[k].pore;
     const FlowColumns<D> cols(domain, c.column);
-    depth.assign(cols.nx * cols.ny, 0.0);
+    depth.assign(cols.size(), 0.0);
     for (std::size_t i = 0; i < P.size(); ++i)
       if (moves(P.phase[i])) depth[cols.of(P.x[i])] += P.mass[i] / P.rho[i];
     for (Real& d : depth) d /= cols.area();

@@ -17,6 +17,12 @@
 // within 0.4 % by t = 1 s. The formula is for the slip, so the row on the bed is compared
 // (the layer shears above it: its mean is g sin 31 h^2 / (3 nu) = 0.067 m/s faster at the
 // terminal state, the row's half spacing up 0.005-0.01 m/s). Tolerances as above.
+//
+// With walls.turbulence_column, Voellmy's term takes the column's depth-averaged speed U
+// instead of the particle's slip: the layer's momentum balance is then h dU/dt = h a -
+// g U^2 / xi exactly, whatever its shear, so its mean speed (not the row on the bed) tends
+// to the same u_t with the same tanh, at every spacing; the row on the bed runs about
+// 0.067 m/s (10 %) slower, so the test tells the two laws apart. Tolerances as above.
 #include "sim_support.hpp"
 
 #include <gtest/gtest.h>
@@ -88,6 +94,19 @@ TEST(BasalFriction, VoellmyResistanceGivesTheTerminalSpeedAtTwoSpacings) {
   EXPECT_NEAR(coarse, expected, 0.03 * expected);
   EXPECT_NEAR(fine, expected, 0.03 * expected);
   EXPECT_NEAR(fine, coarse, 0.02 * expected);
+}
+
+TEST(BasalFriction, VoellmyOnTheDepthAveragedSpeedGivesItsTerminalSpeedAtTwoSpacings) {
+  const std::vector<std::string> voellmy = {"walls.turbulence=10", "walls.turbulence_column=0.3", "time.end=1.0"};
+  double expected = 0, basal = 0;
+  const double coarse = slide("0.02", "20", &expected, &basal, voellmy);
+  const double fine = slide("0.01", "20", nullptr, nullptr, voellmy);
+  std::printf("mean speed %.4f m/s (dp 0.02), %.4f m/s (dp 0.01); the row on the bed %.4f m/s (dp 0.02)\n", coarse,
+              fine, basal);
+  EXPECT_NEAR(coarse, expected, 0.03 * expected);
+  EXPECT_NEAR(fine, expected, 0.03 * expected);
+  EXPECT_NEAR(fine, coarse, 0.02 * expected);
+  EXPECT_LT(basal, 0.95 * expected);  // the slip is not what is braked: the layer shears above it
 }
 
 TEST(BasalFriction, RougherBedHoldsTheLayer) {
