@@ -5,10 +5,10 @@
 #
 # The model (docs/model.md; every parameter and its source: docs/validation.md): the bed
 # a Coulomb friction law at the measured basal friction angle with Voellmy's resistance
-# (xi, the one fitted parameter), the debris's pore pressure evolving by D-Claw's
-# dilatancy and drainage with George & Iverson's (2014) measured SGM values, Table 1's
-# viscosity. dp 0.1 and 0.05 within 1.6 % in arrival, 0.025 3.4-3.8 % earlier still
-# (docs/validation.md: not yet converged to the 3 % aimed at).
+# on the depth-averaged speed (xi, the one fitted parameter, fitted at dp 0.025), the
+# debris's pore pressure evolving by D-Claw's dilatancy and drainage with George &
+# Iverson's (2014) measured SGM values, Table 1's viscosity. The arrivals at dp 0.05 and
+# 0.025 within 2.7 % of each other, 0.1 and 0.05 within 1.8 % (docs/validation.md).
 #
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw
@@ -45,7 +45,8 @@ numerics:
 walls:
   slip: coulomb
   friction_angle: 40.7                   # the rough bed's, measured (GI14 Table 2)
-  turbulence: 1200                       # Voellmy's xi (m/s^2), fitted to the arrivals at 32 and 66 m
+  turbulence: 1350                       # Voellmy's xi (m/s^2), fitted to the arrivals at 32 and 66 m (dp 0.025)
+  turbulence_column: 0.5                 # ... on the depth-averaged speed of 0.5 m columns
 diagnostics:
   interval: 0.02
   gauges: [2, 32, 66, 90]
