@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -171,14 +172,12 @@ void Simulation<D>::compute_forces() {
     bed_force_.resize(P_.size());
     set.bed_force = &bed_force_;
   }
+  std::optional<FlowColumns<D>> cols;
   if (friction_.g_over_xi > 0 && cfg_.walls.turbulence_column > 0) {  // Voellmy on the depth-averaged speed
-    const FlowColumns<D> cols(grid_.domain(), cfg_.walls.turbulence_column);
-    column_mean_velocity(P_, cols, column_velocity_, column_volume_);
-    voellmy_speed2_.resize(P_.size());
-    for_each_particle(P_.size(), [&](std::size_t i) {
-      voellmy_speed2_[i] = moves(P_.phase[i]) ? column_velocity_[cols.of(P_.x[i])].squaredNorm() : 0.0;
-    });
-    set.voellmy_speed2 = &voellmy_speed2_;
+    cols.emplace(grid_.domain(), cfg_.walls.turbulence_column);
+    column_mean_velocity(P_, *cols, column_velocity_, column_volume_);
+    set.columns = &*cols;
+    set.column_velocity = &column_velocity_;
   }
   force_pass(P_, nlist_, kernel_, materials_, set, gravity_, grid_.domain());
 }

@@ -94,7 +94,6 @@ class Simulation final : public Solver {
   std::vector<Real> depth_;     // scratch: the flow depth of each column (pore pressure)
   std::vector<Vec<D>> column_velocity_;  // scratch: each column's depth-averaged velocity (Voellmy)
   std::vector<Real> column_volume_;      // scratch: its moving volume
-  std::vector<Real> voellmy_speed2_;     // scratch: |U|^2 of each particle's column (Voellmy)
   std::vector<Real> scratch_rate_;  // scratch: dchi/dt (segregation)
   ErosionByStress<D> erosion_;  // phase_change.criterion: stress
   std::vector<Vec<D>> bed_force_;         // scratch: the force each particle puts on the static bed

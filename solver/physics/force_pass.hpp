@@ -11,6 +11,7 @@
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
 #include "physics/basal_friction.hpp"
+#include "physics/flow_columns.hpp"
 #include "physics/material.hpp"
 #include "physics/pair_terms.hpp"
 
@@ -51,9 +52,10 @@ struct ForceSettings {
   // static bed (zero for the others): along the bed (x, and y in 3-D) the reaction of its
   // friction, in z the normal force sigma_n times its share of the bed's area
   std::vector<Vec<D>>* bed_force = nullptr;
-  // when set (walls.turbulence_column > 0), |U|^2 of Voellmy's resistance for each
-  // particle: its column's depth-averaged speed squared (physics/flow_columns.hpp)
-  const std::vector<Real>* voellmy_speed2 = nullptr;
+  // when set (walls.turbulence_column > 0), the columns and their depth-averaged
+  // velocities U, whose |U|^2 Voellmy's resistance takes (physics/flow_columns.hpp)
+  const FlowColumns<D>* columns = nullptr;
+  const std::vector<Vec<D>>* column_velocity = nullptr;
 };
 
 template <int D>
@@ -169,7 +171,8 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           });
           if (friction.on && mobile_i) {
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
-            const Real speed2 = set.voellmy_speed2 ? (*set.voellmy_speed2)[i] : -1.0;
+            const Real speed2 =
+                set.columns ? (*set.column_velocity)[set.columns->of(P.x[i])].squaredNorm() : Real(-1.0);
             acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i, friction.tan_phi, sigma_eff, speed2);
             const Real tan_bed = mi.surface_tan_phi > 0 ? mi.surface_tan_phi : friction.tan_phi;
             const Vec<D> a_bed = friction.acceleration<D>(bed, vi, P.lambda[i], rho_i, tan_bed, sigma_eff, speed2);
