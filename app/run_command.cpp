@@ -181,7 +181,7 @@ int run_case(const RunOptions& opt) {
 
     Progress progress(log, opt.quiet);
     driver.add_observer(&progress);
-    RunStats stats;
+    RunStats stats(cfg.numerics.integrator == Integrator::Verlet);
     driver.add_observer(&stats);
     driver.set_stop_flag(&install_stop_handlers());
 
@@ -197,6 +197,7 @@ int run_case(const RunOptions& opt) {
       log.error("error: " + driver.guard_message());
       log.error("  the offending state: " + state.string() + "; the last checkpoint is kept: " +
                 (checkpoints->last().empty() ? std::string("none was written") : checkpoints->last().string()));
+      for (const auto& line : stats.summary()) log.error("  " + line);
       return 3;
     }
     const double wall = progress.wall_seconds();

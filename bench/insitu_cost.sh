@@ -15,7 +15,7 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 all="[erosion_depth, pore_pressure_ratio, yielded_phase, extracts]"
 for run in "$all|2" "$all|1" "[extracts]|1"; do
   set=${run%|*} every=${run#*|}
-  "$bin" run cases/usgs_entrainment_wet.yaml --out "$out/run" --force --quiet --set time.end=12 \
+  "$bin" run cases/usgs_entrainment_wet.yaml --out "$out/run" --force --quiet --set dp=0.1 --set time.end=12 \
     --set output.vtk=false --set insitu.every=0.1 --set insitu.render_every=$every \
     --set "insitu.pipelines=$set" >"$out/log" 2>&1 || { cat "$out/log"; exit 1; }
   wall=$(grep -o 'wall [0-9.]* s' "$out/log" | tail -1)

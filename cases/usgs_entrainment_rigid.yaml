@@ -7,21 +7,19 @@
 name: usgs_entrainment_rigid
 description: USGS flume, 6 m^3 release over a rigid bed
 dimension: 2
-dp: 0.1                                  # validated at 0.1 (2-D); docs/validation.md
+dp: 0.03                                 # the bed 4 layers; docs/validation.md
 domain: {min: [-6.0, -1.8, -1.0], max: [100.0, 1.8, 10.5]}
 gravity: [5.0525, 0.0, -8.4088]          # 9.81 (sin 31, 0, -cos 31)
 materials:
-  debris:                                # SGM: Table 1's debris, recalibrated (docs/validation.md)
-    density: 1650
+  debris:                                # SGM, as cases/usgs_gate_release.yaml (GI14 Table 2; Table 1)
+    density: 2076                        # rho_s m0 + rho_f (1 - m0): 2700, 1100, m0 = 0.61
     rheology: hbp
-    # calibrated against the arrival times at 32 and 66 m (2-D, dp = 0.1); Table 1's
-    # 0.02 m^2/s goes with a wall that lets the flow slip, which ours does not
-    viscosity: 0.005
+    viscosity: 0.02                      # Table 1
     m: 100
     n: 1
-    # the pore fluid carries most of the weight: the measured basal pore pressure is
-    # 0.9 to 0.95 of the normal stress while the flow passes
-    yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0, pore_pressure_ratio: 0.95}
+    yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0}
+    # sigma' and m of each particle, from a hydrostatic start (GI14's measured values)
+    pore_pressure: {column: 0.5}
     mu_max: 2000
 time:
   end: 12.0
@@ -32,6 +30,11 @@ numerics:
   expected_max_speed: 12
   viscosity: {model: laminar}
   boundary: extrapolated                 # wall pressure from the flow (docs/model.md, "Walls")
+walls:                                   # the rough bed, as cases/usgs_gate_release.yaml
+  slip: coulomb
+  friction_angle: 40.7                   # measured (GI14 Table 2)
+  turbulence: 1350                       # Voellmy's xi, the gate release's fit (dp 0.025)
+  turbulence_column: 0.5
 diagnostics:
   interval: 0.02
   gauges: [2, 32, 66, 90]

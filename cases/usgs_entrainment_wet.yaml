@@ -8,36 +8,33 @@
 name: usgs_entrainment_wet
 description: USGS flume, 6 m^3 release over a wet bed
 dimension: 2
-dp: 0.1                                  # validated at 0.1 (2-D); docs/validation.md
+dp: 0.03                                 # the bed 4 layers; docs/validation.md
 domain: {min: [-6.0, -1.8, -1.0], max: [100.0, 1.8, 10.5]}
 gravity: [5.0525, 0.0, -8.4088]          # 9.81 (sin 31, 0, -cos 31)
 materials:
-  debris:                                # SGM: Table 1's debris, recalibrated (docs/validation.md)
-    density: 1650
+  debris:                                # SGM, as cases/usgs_gate_release.yaml (GI14 Table 2; Table 1)
+    density: 2076                        # rho_s m0 + rho_f (1 - m0): 2700, 1100, m0 = 0.61
     rheology: hbp
-    # calibrated against the arrival times at 32 and 66 m (2-D, dp = 0.1); Table 1's
-    # 0.02 m^2/s goes with a wall that lets the flow slip, which ours does not
-    viscosity: 0.005
+    viscosity: 0.02                      # Table 1
     m: 100
     n: 1
-    # the pore fluid carries most of the weight: the measured basal pore pressure is
-    # 0.9 to 0.95 of the normal stress while the flow passes
-    yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0, pore_pressure_ratio: 0.95}
+    yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0}
+    # sigma' and m of each particle, from a hydrostatic start (GI14's measured values)
+    pore_pressure: {column: 0.5}
     mu_max: 2000
-  bed:                                   # Table 1's bed sediment, viscosity as the debris
+  bed:                                   # Table 1's bed sediment
     density: 1650
     rheology: hbp
-    viscosity: 0.005
+    viscosity: 0.02
     m: 100
     n: 1
     yield: {criterion: drucker_prager, phi: 40, cohesion: 1}
     mu_max: 10000
-    # the overridden wet bed nears liquefaction: the pore water's sound speed in (3.8)
-    # is 1.5 times the bed's (120 m/s here), so lambda = S 2.25 rho_w / rho_bed, up to 0.98
-    # mobilised bed stays softened, with or without debris in its support: it is part of
-    # the flowing mixture (docs/model.md, "Pore pressure and softening")
+    # the wet bed nears liquefaction: the pore water's sound speed in (3.8) is 1.5 times
+    # the bed's (120 m/s), so lambda = S 2.25 rho_w / rho_bed, up to 0.98; softened by (3.9)
+    # with debris in its support, the paper's rule
     sediment: {saturation: 1, saturated_density: 1750, lambda_max: 0.98, water: {sound_speed: 180},
-               softening: yielding}
+               softening: with_debris}
 time:
   end: 12.0
   output_interval: 0.5
@@ -47,6 +44,12 @@ numerics:
   expected_max_speed: 12
   viscosity: {model: laminar}
   boundary: extrapolated                 # wall pressure from the flow (docs/model.md, "Walls")
+phase_change: {criterion: stress}      # erosion decided by stress (docs/model.md)
+walls:                                   # the rough bed, as cases/usgs_gate_release.yaml
+  slip: coulomb
+  friction_angle: 40.7                   # measured (GI14 Table 2)
+  turbulence: 1350                       # Voellmy's xi, the gate release's fit (dp 0.025)
+  turbulence_column: 0.5
 diagnostics:
   interval: 0.02
   gauges: [2, 32, 66, 90]

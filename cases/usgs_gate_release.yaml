@@ -38,7 +38,7 @@ time:
   output_interval: 0.5
 numerics:
   cfl: 0.2
-  integrator: verlet                     # one evaluation a step
+  integrator: symplectic                 # Verlet is unstable in the viscous plug at fine dp (docs/model.md)
   expected_max_speed: 12
   viscosity: {model: laminar}
   boundary: extrapolated                 # wall pressure from the flow (docs/model.md, "Walls")

@@ -69,9 +69,9 @@ case "${1:-}" in
       --set insitu.pipelines=[extracts]
     plot fronts "$runs" "$figs" "$dp" ;;
   saturation_sweep)
-    run rigid_dp0.1 cases/usgs_entrainment_rigid.yaml --set time.end=15 --set output.vtk=false
+    run rigid_dp0.1 cases/usgs_entrainment_rigid.yaml --set dp=0.1 --set time.end=15 --set output.vtk=false
     for s in 0 0.25 0.5 0.6 0.7 0.75 1; do
-      run wet_S$s cases/usgs_entrainment_wet.yaml --set materials.bed.sediment.saturation=$s --set time.end=15 \
+      run wet_S$s cases/usgs_entrainment_wet.yaml --set dp=0.1 --set materials.bed.sediment.saturation=$s --set time.end=15 \
         --set output.vtk=false --set insitu.pipelines=[extracts]
     done
     plot sweep "$runs" "$figs" ;;

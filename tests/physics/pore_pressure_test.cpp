@@ -4,8 +4,8 @@
 // basal friction use, is rho_f / rho = 1100/2076 = 0.530 on the gate release (tolerance
 // 0.005: the pressure moves a little in two steps while sigma' is held, undrained), and
 // 1100/1650 = 0.667 with Table 1's density. Later the ratio moves with the pressure
-// (undrained loading), the shear (dilatancy) and drainage; the entrainment cases'
-// constant ratio stays 0.95.
+// (undrained loading), the shear (dilatancy) and drainage; the earlier model's constant
+// ratio (cases/usgs_gate_release_noslip.yaml) stays 0.95.
 #include "sim_support.hpp"
 
 #include <gtest/gtest.h>
@@ -38,7 +38,7 @@ TEST(PorePressure, ReleasedDebrisStartsHydrostatic) {
     EXPECT_NEAR(lambda, 1100.0 / std::stod(density), 0.005);
   }
 
-  const CaseConfig constant = test::load_case(test::source_path("cases/usgs_entrainment_rigid.yaml"));
+  const CaseConfig constant = test::load_case(test::source_path("cases/usgs_gate_release_noslip.yaml"), {"dp=0.1"});
   Simulation<2> sim2(constant);
   for (int k = 0; k < 2; ++k) sim2.step();
   EXPECT_NEAR(mean_debris_lambda(sim2.particles()), 0.95, 1e-12);
