@@ -68,3 +68,16 @@ add_test(NAME cli.memory_estimate
           "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_entrainment_dry.yaml|dp=0.0125|time.end=0.001;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/memory_estimate -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_estimate.cmake)
 set_tests_properties(cli.memory_estimate PROPERTIES LABELS cli PROCESSORS 2 TIMEOUT 600)
+# A viscous-limited run with the Verlet scheme ends with a warning (its leapfrog amplifies
+# the viscous modes, docs/model.md "Time integration"); the case's own symplectic scheme
+# does not. Bingham channel: dt = cfl h^2 / nu_max, so the viscous number is cfl = 0.2.
+add_test(NAME cli.verlet_viscous_warning
+  COMMAND debrisflow run ${PROJECT_SOURCE_DIR}/cases/bingham_poiseuille_2d.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/verlet_warn
+          --force --quiet --threads 1 --set numerics.integrator=verlet --set time.end=0.01 --set output.vtk=false)
+set_tests_properties(cli.verlet_viscous_warning PROPERTIES LABELS "cli;unit"
+  PASS_REGULAR_EXPRESSION "viscous number nu dt/h\\^2 up to 0\\.2\\).*warning: Verlet at a viscous number of 0\\.2 ")
+add_test(NAME cli.symplectic_no_viscous_warning
+  COMMAND debrisflow run ${PROJECT_SOURCE_DIR}/cases/bingham_poiseuille_2d.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/symplectic_warn
+          --force --quiet --threads 1 --set time.end=0.01 --set output.vtk=false)
+set_tests_properties(cli.symplectic_no_viscous_warning PROPERTIES LABELS "cli;unit"
+  PASS_REGULAR_EXPRESSION "viscous number nu dt/h\\^2 up to" FAIL_REGULAR_EXPRESSION "warning: Verlet")
