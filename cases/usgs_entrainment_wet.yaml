@@ -93,6 +93,7 @@ insitu:
   particle_extract_every: 10
   window: [20, 5]                        # side views: 20 m behind to 5 m ahead of the front
   vertical_exaggeration: 4
-  # the bed is 0.12 m thick; lambda is 0.95 in the debris (its yield) and up to 0.98 in the bed
-  ranges: {erosion_depth: [-0.12, 0.12], lambda: [0.9, 1.0]}
+  # the bed is 0.12 m thick; the debris's lambda evolves from the hydrostatic 0.53, the
+  # bed's is up to 0.98
+  ranges: {erosion_depth: [-0.12, 0.12], lambda: [0.5, 1.0]}
   gauge_data: ../tests/data/usgs_flume_SGM_rough_x{x}m.csv

@@ -8,7 +8,7 @@
 # on the depth-averaged speed (xi, the one fitted parameter, fitted at dp 0.025), the
 # debris's pore pressure evolving by D-Claw's dilatancy and drainage with George &
 # Iverson's (2014) measured SGM values, Table 1's viscosity. The arrivals at dp 0.05 and
-# 0.025 within 2.7 % of each other, 0.1 and 0.05 within 1.8 % (docs/validation.md).
+# 0.025 within 1.5 % of each other, 0.1 and 0.05 within 1.1 % (docs/validation.md).
 #
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw

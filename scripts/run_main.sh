@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # The main job: sets up and builds (scripts/setup.sh), then runs the USGS flume over a
-# wet erodible bed (cases/usgs_entrainment_wet.yaml: 2-D, dp = 0.1 m, 12 s) with the
-# in-situ maps and extracts, compares its gauges with the measured USGS hydrographs and
-# says where everything is.
+# wet erodible bed (cases/usgs_entrainment_wet.yaml: 2-D, dp = 0.03 m, the bed 4 particle
+# layers, the first 6 s: about 10 minutes on 2 cores) with the in-situ maps and extracts,
+# compares its gauges with the measured USGS hydrographs and says where everything is.
+# Later options override: --set time.end=12 for the whole passage (about 20 minutes).
 #   scripts/run_main.sh [extra debrisflow run options...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh release
 out=runs/main
-build/release/app/debrisflow run cases/usgs_entrainment_wet.yaml --out "$out" --force "$@"
+build/release/app/debrisflow run cases/usgs_entrainment_wet.yaml --out "$out" --force --set time.end=6 "$@"
 /usr/bin/python3 scripts/compare_flume.py "$out" --plots "$out/comparison" >/dev/null
 cat <<EOT
 
