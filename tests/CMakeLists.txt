@@ -38,7 +38,6 @@ add_executable(debrisflow_physics_tests
   physics/poiseuille_test.cpp
   physics/pore_pressure_test.cpp
   physics/restart_test.cpp
-  physics/tension_cutoff_test.cpp
   physics/slump_test.cpp
   physics/static_bed_test.cpp
   physics/thread_determinism_test.cpp)

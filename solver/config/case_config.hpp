@@ -41,9 +41,6 @@ struct MaterialConfig {
   YieldLaw yield;                                   // yield: its criterion and parameters
   std::optional<SedimentConfig> sediment;           // present for bed materials
   std::optional<PorePressureConfig> pore_pressure;  // the debris's evolving pore pressure
-  // tension_cutoff: its pressure enters the momentum equation as max(p, 0), a cohesionless
-  // material carrying no tension (the pair term of two particles with p < 0 vanishes)
-  bool tension_cutoff = false;
 
   // rho_0 the EOS uses: for a bed, rho_b + S (rho_sat - rho_b).
   Real reference_density() const {

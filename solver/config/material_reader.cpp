@@ -147,7 +147,6 @@ MaterialConfig read_material(const std::string& name, const YAML::Node& node, co
     for (const char* k : {"m", "n", "mu_max", "yield"})
       if (mat.has(k)) mat.fail(k, "only used with rheology: hbp");
   }
-  m.tension_cutoff = mat.boolean("tension_cutoff", false);
   read_pore_pressure(mat, m);
   read_sediment(mat, m);
   mat.finish();

@@ -101,7 +101,6 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           const std::uint8_t mat_i = P.material[i];
           const Material& mi = materials[mat_i];
           const Real c_i = mi.eos.c0();
-          const Real p_mom_i = mi.momentum_pressure(p_i);  // (1.2)'s p_i: max(p, 0) with tension_cutoff
           const Mat<D> tau_i = tensor ? P.tau[i] : Mat<D>::Zero();
           const Real mu_i = morris || tensor ? P.mu_eff[i] : 0.0;
           // walls (boundary and static bed) take no diffusion from each other, only from
@@ -145,8 +144,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
 
             const Real mu = terms::mu_ij<D>(h, v, r, r2, eta2);
             signal = std::max(signal, std::abs(mu));
-            const Real p_mom_j = materials[P.material[j]].momentum_pressure(P.p[j]);
-            acc += terms::pressure<D>(m_j, p_mom_i, p_mom_j, inv_rho_i, inv_rho_j, grad);  // (1.2), pressure
+            acc += terms::pressure<D>(m_j, p_i, P.p[j], inv_rho_i, inv_rho_j, grad);  // (1.2), pressure
             const bool coulomb_wall = friction.on && !mobile_j;
             if (coulomb_wall) {  // a free-slip wall or bed: its shear is the friction, below
               (ph_j == Phase::Boundary ? wall : bed).add(V_j, grad, p_i, P.p[j]);

@@ -26,7 +26,7 @@ void verlet_update(Particles<D>& P, const std::vector<Material>& materials, cons
       P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
       return;
     }
-    P.rho[i] = materials[P.material[i]].density_floor(rho_new);
+    P.rho[i] = rho_new;
     const Vec<D> a = P.acc[i];
     const Vec<D> v_new = euler ? Vec<D>(P.v[i] + dt * a) : Vec<D>(P.v_prev[i] + two_dt * a);
     const Vec<D> step = dt * P.v[i] + half_dt2 * a;
@@ -52,7 +52,7 @@ void symplectic_predict(Particles<D>& P, const std::vector<Material>& materials,
       P.rho[i] = std::max(rho_half, materials[P.material[i]].eos.rho0());
       return;
     }
-    P.rho[i] = materials[P.material[i]].density_floor(rho_half);
+    P.rho[i] = rho_half;
     P.x[i] += half * P.v[i];
     P.v[i] += half * P.acc[i];
   });
@@ -68,7 +68,7 @@ void symplectic_correct(Particles<D>& P, const std::vector<Material>& materials,
       P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
       return;
     }
-    P.rho[i] = materials[P.material[i]].density_floor(rho_new);
+    P.rho[i] = rho_new;
     const Vec<D> v_new = P.v_prev[i] + dt * P.acc[i];
     const Vec<D> step = 0.5 * dt * (P.v_prev[i] + v_new);
     P.x[i] = P.x_start[i] + step;

@@ -31,13 +31,6 @@ struct Material {
   // tan of its own friction angle (Mohr-Coulomb or Drucker-Prager phi'), 0 without one: the
   // friction it meets sliding over a static bed (walls.slip: coulomb)
   Real surface_tan_phi = 0;
-  bool tension_cutoff = false;  // p enters the momentum equation as max(p, 0)
-
-  // The pressure the momentum equation (1.2) takes from a particle of this material.
-  Real momentum_pressure(Real p) const { return tension_cutoff ? std::max<Real>(p, 0.0) : p; }
-  // The density a moving particle keeps: with the cutoff not below rho_0 (a particle that
-  // nothing holds back would otherwise expand without bound under continuity).
-  Real density_floor(Real rho) const { return tension_cutoff ? std::max(rho, eos.rho0()) : rho; }
 
   bool segregates() const { return pore && pore->segregation > 0; }  // pore_pressure.segregation
 
@@ -89,7 +82,6 @@ struct Material {
     mat.mu_max = std::visit([](const auto& f) { return f.cap(); }, c.flow);
     mat.pore = c.pore_pressure;
     mat.surface_tan_phi = std::visit([](const auto& y) { return y.tan_friction(); }, c.yield);
-    mat.tension_cutoff = c.tension_cutoff;
     if (c.sediment) {
       mat.bed = true;
       mat.saturation = c.sediment->saturation;

@@ -62,14 +62,6 @@ TEST(CaseReader, ValidCaseAndDefaults) {
   EXPECT_EQ(c.numerics.diffusion, DiffusionModel::Fourtakas);
   EXPECT_EQ(c.numerics.verlet_steps, 40);
   EXPECT_FALSE(c.domain.given);
-  EXPECT_FALSE(c.materials[0].tension_cutoff);
-}
-
-// materials.X.tension_cutoff: a boolean, off by default; anything else is refused by name.
-TEST(CaseReader, TensionCutoffIsABoolean) {
-  const CaseConfig on = read_case_text(with("    density: 1000\n", "    density: 1000\n    tension_cutoff: true\n"), "t.yaml");
-  EXPECT_TRUE(on.materials[0].tension_cutoff);
-  expect_error(with("    density: 1000\n", "    density: 1000\n    tension_cutoff: 0.5\n"), "tension_cutoff");
 }
 
 // One case file serves both dimensions: [x, y, z] loses y in 2-D, and keys that only
