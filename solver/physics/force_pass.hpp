@@ -169,7 +169,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + rho_j), mu, grad);
             }
           });
-          if (friction.on && mobile_i) {
+          if (friction.on && mobile_i && (wall.weight > 0 || bed.weight > 0)) {  // next to a wall or bed
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
             const Real speed2 =
                 set.columns ? (*set.column_velocity)[set.columns->of(P.x[i])].squaredNorm() : Real(-1.0);

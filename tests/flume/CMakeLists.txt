@@ -1,4 +1,5 @@
-# The USGS flume in 2-D (the gate release at dp 0.05 m, the entrainment cases at 0.1 m), against the measured gauge data (label "flume").
+# The USGS flume in 2-D (the gate release at dp 0.05 m, the entrainment cases at 0.1 m),
+# against the measured gauge data (label "flume").
 set(bin $<TARGET_FILE:debrisflow>)
 add_test(NAME flume.gate_release_against_data
   COMMAND ${CMAKE_COMMAND} -DBIN=${bin} -DPYTHON=${DEBRISFLOW_PYTHON} -DSOURCE=${PROJECT_SOURCE_DIR}
