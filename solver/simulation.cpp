@@ -299,7 +299,7 @@ bool Simulation<D>::remove_escaped() {
 
 template <int D>
 StateView Simulation<D>::view() const {
-  StateView s = output_view<D>({P_, nlist_, materials_, bed_, cfg_.diagnostics, cfg_.dp, info_.dt, counters_});
+  StateView s = output_view<D>({P_, nlist_, materials_, bed_, cfg_.diagnostics, gravity_, cfg_.dp, info_.dt, counters_});
   s.snapshot = [this] { return save_state(); };
   return s;
 }

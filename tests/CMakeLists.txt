@@ -37,6 +37,7 @@ add_executable(debrisflow_physics_tests
   physics/hydrostatic_test.cpp
   physics/poiseuille_test.cpp
   physics/pore_pressure_test.cpp
+  physics/gauge_test.cpp
   physics/restart_test.cpp
   physics/slump_test.cpp
   physics/static_bed_test.cpp

@@ -2,6 +2,7 @@
 
 #include "core/parallel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,10 +17,12 @@ std::string gauge_name(const char* prefix, Real x) {
 
 template <int D>
 DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,
-                                 const std::vector<Material>& mats, Real dp, std::size_t removed) {
+                                 const std::vector<Material>& mats, const Vec<D>& gravity, Real dp,
+                                 std::size_t removed) {
   const int min_neighbours = cfg.front_min_neighbours;
   const std::size_t n = P.size();
   const auto flowing = [&](std::size_t i) { return moves(P.phase[i]); };
+  const Real g_normal = std::abs(gravity[D - 1]);  // bed-aligned: the last axis is the bed normal
 
   const Real kinetic = reduce_sum<Real>(
       n, 0.0, [&](std::size_t i) { return flowing(i) ? 0.5 * P.mass[i] * P.v[i].squaredNorm() : 0.0; });
@@ -69,41 +72,38 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
     const Real area = D == 3 ? w * 2 * band : w;
     const Real volume = reduce_sum<Real>(
         n, 0.0, [&](std::size_t i) { return flowing(i) && in_window(P.x[i]) ? P.mass[i] / P.rho[i] : 0.0; });
+    // the basal normal stress: the weight of the flow over the window, its bed-normal part,
+    // per bed area (what the flume's load cells read of a flow nearly parallel to the bed);
+    // the basal pore pressure: that stress times the flow's pore-pressure ratio in the
+    // window, 1 - sum sigma'_j / sum p_j (pressure-weighted, so the base counts most; a ratio
+    // of sums, not a mean of each particle's ratio, which the noise of p_j biases)
     struct Sum {
-      Real p = 0, pore = 0, count = 0;
+      Real weight = 0, effective = 0, p = 0;
       Sum& operator+=(const Sum& o) {
+        weight += o.weight;
+        effective += o.effective;
         p += o.p;
-        pore += o.pore;
-        count += o.count;
         return *this;
       }
     };
-    const Sum basal = reduce_sum<Sum>(n, Sum{}, [&](std::size_t i) {
-      if (moves(P.phase[i]) || !in_window(P.x[i])) return Sum{};
-      // the pore pressure each flowing neighbour puts at the wall: the wall's pressure less
-      // its effective pressure sigma' where its pore pressure evolves (linear in the smooth
-      // sigma': lambda_j = 1 - sigma'/p_j with the particle's noisy p_j is biased low),
-      // else its ratio lambda times the wall's pressure
-      Real pore_sum = 0;
-      int touching = 0;
-      nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real) {
-        if (!flowing(j)) return;
-        pore_sum +=
-            mats[P.material[j]].pore ? std::max<Real>(P.p[i] - P.sigma_eff[j], 0.0) : P.p[i] * P.lambda[j];
-        ++touching;
-      });
-      return touching > 0 ? Sum{P.p[i], pore_sum / touching, 1} : Sum{};
+    const Sum column = reduce_sum<Sum>(n, Sum{}, [&](std::size_t i) {
+      if (!flowing(i) || !in_window(P.x[i])) return Sum{};
+      const Real p = std::max<Real>(P.p[i], 0.0);
+      const Real effective = mats[P.material[i]].pore ? P.sigma_eff[i] : (1.0 - P.lambda[i]) * p;
+      return Sum{P.mass[i] * g_normal, effective, p};
     });
+    const Real sigma = column.weight / area;
+    const Real ratio = column.p > 0 ? std::clamp<Real>(1.0 - column.effective / column.p, 0.0, 1.0) : 0.0;
     add(gauge_name("h", xg).c_str(), volume / area);
-    add(gauge_name("sigma", xg).c_str(), basal.count > 0 ? basal.p / basal.count : 0.0);
-    add(gauge_name("pbed", xg).c_str(), basal.count > 0 ? basal.pore / basal.count : 0.0);
+    add(gauge_name("sigma", xg).c_str(), sigma);
+    add(gauge_name("pbed", xg).c_str(), ratio * sigma);
   }
   return d;
 }
 
 template DiagnosticsView flow_diagnostics<2>(const DiagnosticsConfig&, const Particles<2>&, const NeighbourList<2>&,
-                                             const std::vector<Material>&, Real, std::size_t);
+                                             const std::vector<Material>&, const Vec<2>&, Real, std::size_t);
 template DiagnosticsView flow_diagnostics<3>(const DiagnosticsConfig&, const Particles<3>&, const NeighbourList<3>&,
-                                             const std::vector<Material>&, Real, std::size_t);
+                                             const std::vector<Material>&, const Vec<3>&, Real, std::size_t);
 
 }  // namespace df

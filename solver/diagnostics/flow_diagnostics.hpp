@@ -20,14 +20,16 @@ namespace df {
 // has been displaced more than one particle spacing (m^3, or m^2 per metre in 2-D).
 // Gauges (diagnostics.gauges): at each section x_g, the flow thickness h_<x_g> (volume of
 // flowing material in the window |x - x_g| < w/2, across the centre band in 3-D, per unit
-// area), the basal normal stress sigma_<x_g> (mean pressure of the wall particles in
-// the window that touch flowing material) and the basal pore pressure pbed_<x_g> (the
-// same mean of each wall particle's pressure times the mean pore-pressure ratio lambda of
-// the flowing particles it touches: the model's p_pw = lambda p_tot at the bed).
+// area), the basal normal stress sigma_<x_g> (the bed-normal weight of that flowing
+// material per unit area, gravity's last component being the bed normal in the flume's
+// bed-aligned frame) and the basal pore pressure pbed_<x_g> (sigma times the window's
+// pore-pressure ratio 1 - sum sigma'_j / sum p_j, sigma'_j the effective pressure of a
+// debris whose pore pressure evolves, else (1 - lambda_j) p_j).
 // `removed`: particles that have left the domain so far.
 template <int D>
 DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,
-                                 const std::vector<Material>& materials, Real dp, std::size_t removed);
+                                 const std::vector<Material>& materials, const Vec<D>& gravity, Real dp,
+                                 std::size_t removed);
 
 // Name of a gauge's column: h_32, sigma_2.5
 std::string gauge_name(const char* prefix, Real x);

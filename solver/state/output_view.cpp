@@ -12,7 +12,8 @@ template <int D>
 StateView output_view(const OutputSources<D>& in) {
   const Particles<D>& P = in.particles;
   StateView s;
-  s.diagnostics = flow_diagnostics<D>(in.diagnostics, P, in.neighbours, in.materials, in.dp, in.counters.removed);
+  s.diagnostics = flow_diagnostics<D>(in.diagnostics, P, in.neighbours, in.materials, in.gravity, in.dp,
+                                           in.counters.removed);
   if (in.bed.cells() > 0) {
     std::shared_ptr<const BedFields> fields = std::make_shared<const BedFields>(in.bed.current(P));
     s.diagnostics.names.emplace_back("eroded_length");

@@ -22,6 +22,7 @@ struct OutputSources {
   const std::vector<Material>& materials;
   const BedGrid<D>& bed;
   const DiagnosticsConfig& diagnostics;
+  Vec<D> gravity;
   Real dp = 0;
   Real dt = 0;  // the last step's
   StepCounters counters;
