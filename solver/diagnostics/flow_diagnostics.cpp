@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace df {
 
@@ -72,28 +73,36 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
     const Real area = D == 3 ? w * 2 * band : w;
     const Real volume = reduce_sum<Real>(
         n, 0.0, [&](std::size_t i) { return flowing(i) && in_window(P.x[i]) ? P.mass[i] / P.rho[i] : 0.0; });
+    // the flowing particles in the window, in particle order (the sums below then do not
+    // depend on the thread count)
+    std::vector<std::size_t> window;
+    for (std::size_t i = 0; i < n; ++i)
+      if (flowing(i) && in_window(P.x[i])) window.push_back(i);
     // the basal normal stress: the weight of the flow over the window, its bed-normal part,
-    // per bed area (what the flume's load cells read of a flow nearly parallel to the bed);
-    // the basal pore pressure: that stress times the flow's pore-pressure ratio in the
-    // window, 1 - sum sigma'_j / sum p_j (pressure-weighted, so the base counts most; a ratio
-    // of sums, not a mean of each particle's ratio, which the noise of p_j biases)
-    struct Sum {
-      Real weight = 0, effective = 0, p = 0;
-      Sum& operator+=(const Sum& o) {
-        weight += o.weight;
-        effective += o.effective;
-        p += o.p;
-        return *this;
-      }
-    };
-    const Sum column = reduce_sum<Sum>(n, Sum{}, [&](std::size_t i) {
-      if (!flowing(i) || !in_window(P.x[i])) return Sum{};
-      const Real p = std::max<Real>(P.p[i], 0.0);
-      const Real effective = mats[P.material[i]].pore ? P.sigma_eff[i] : (1.0 - P.lambda[i]) * p;
-      return Sum{P.mass[i] * g_normal, effective, p};
-    });
-    const Real sigma = column.weight / area;
-    const Real ratio = column.p > 0 ? std::clamp<Real>(1.0 - column.effective / column.p, 0.0, 1.0) : 0.0;
+    // per bed area (what the flume's load cells read of a flow nearly parallel to the bed)
+    Real sigma = 0, base = std::numeric_limits<Real>::max();
+    for (const std::size_t i : window) {
+      sigma += P.mass[i] * g_normal / area;
+      base = std::min(base, P.x[i][D - 1]);
+    }
+    // the basal pore-pressure ratio, at the level of the lowest particles (those within one
+    // spacing of the window's lowest): 1 - sum sigma'_j / sum w_j, w_j the weight of the
+    // flow above particle j per area (the rows above it and half its own: the total
+    // stress at its centre), sigma'_j its effective pressure where the pore pressure
+    // evolves, else (1 - lambda_j) w_j. Both are smooth; the particles' own pressure,
+    // acoustic noise of several kPa, is not used.
+    Real effective = 0, total = 0;
+    for (const std::size_t j : window) {
+      const Real z = P.x[j][D - 1];
+      if (z > base + dp) continue;
+      Real above = 0;
+      for (const std::size_t k : window)
+        above += P.mass[k] * g_normal * std::clamp<Real>((P.x[k][D - 1] - z) / dp + 0.5, 0.0, 1.0);
+      above /= area;
+      effective += mats[P.material[j]].pore ? P.sigma_eff[j] : (1.0 - P.lambda[j]) * above;
+      total += above;
+    }
+    const Real ratio = total > 0 ? std::clamp<Real>(1.0 - effective / total, 0.0, 1.0) : 0.0;
     add(gauge_name("h", xg).c_str(), volume / area);
     add(gauge_name("sigma", xg).c_str(), sigma);
     add(gauge_name("pbed", xg).c_str(), ratio * sigma);

@@ -4,9 +4,9 @@
 // layer's weight, rho g H = 8147 Pa, at every dp (tolerance 1 %: the layer settles by a
 // fraction of a spacing in the first steps, which moves h but not the weight), and the
 // basal pore pressure over it the layer's ratio: 0.95 for a constant ratio, rho_f/rho =
-// 1100/2076 = 0.530 for the evolving pore pressure's hydrostatic start (tolerance 0.002
-// at the start; 0.02 after 20 steps, in which the settling layer's pressure changes
-// undrained: the change goes to the pore fluid, 0.544 at dp 0.1).
+// 1100/2076 = 0.530 for the evolving pore pressure's hydrostatic start (tolerance 0.005;
+// the start's sigma' comes from the initial pressure, which sits 0.4 % above the weight
+// the gauge takes: 0.528), at the start and after 20 steps.
 // The wall particles' own pressure, which the gauges read before, is extrapolated from
 // the flow to each wall layer's depth, and read 27 % high at dp 0.1 and 15 % at 0.05 here.
 #include "sim_support.hpp"
@@ -36,8 +36,9 @@ TEST(FlowGauges, BasalStressIsTheWeightAndThePorePressureItsShare) {
       Simulation<2> sim(test::load_case(test::source_path("tests/cases/gauge_layer_2d.yaml"), set));
       const double ratio = evolving ? 1100.0 / rho : 0.95;
       const DiagnosticsView start = sim.view().diagnostics;
-      if (evolving)  // (a constant ratio is given to lambda by the first step)
-        EXPECT_NEAR(column(start, "pbed_2") / column(start, "sigma_2"), ratio, 0.002) << "dp " << dp << ", at the start";
+      if (evolving) {  // (a constant ratio is given to lambda by the first step)
+        EXPECT_NEAR(column(start, "pbed_2") / column(start, "sigma_2"), ratio, 0.005) << "dp " << dp << ", at the start";
+      }
       for (int k = 0; k < 20; ++k) sim.step();
       const DiagnosticsView d = sim.view().diagnostics;
       const double sigma = column(d, "sigma_2"), pbed = column(d, "pbed_2"), h = column(d, "h_2");
@@ -46,7 +47,7 @@ TEST(FlowGauges, BasalStressIsTheWeightAndThePorePressureItsShare) {
                   dp, evolving ? "evolving" : "constant 0.95", h, sigma, rho * g * H,
                   column(start, "pbed_2") / column(start, "sigma_2"), pbed / sigma, ratio);
       EXPECT_NEAR(sigma / (rho * g * H), 1.0, 0.01) << "dp " << dp;
-      EXPECT_NEAR(pbed / sigma, ratio, 0.02) << "dp " << dp;
+      EXPECT_NEAR(pbed / sigma, ratio, 0.005) << "dp " << dp;
     }
   }
 }
