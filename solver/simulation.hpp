@@ -13,6 +13,7 @@
 #include "physics/erosion_by_stress.hpp"
 #include "physics/material.hpp"
 #include "physics/pore_pressure_pass.hpp"
+#include "physics/segregation_pass.hpp"
 #include "run/solver.hpp"
 #include "setup/initial_state.hpp"
 #include "state/checkpoint_state.hpp"
@@ -94,7 +95,7 @@ class Simulation final : public Solver {
   std::vector<Real> depth_;     // scratch: the flow depth of each column (pore pressure)
   std::vector<Vec<D>> column_velocity_;  // scratch: each column's depth-averaged velocity (Voellmy)
   std::vector<Real> column_volume_;      // scratch: its moving volume
-  std::vector<Real> scratch_rate_;  // scratch: dchi/dt (segregation)
+  SegregationScratch<D> segregation_scratch_;  // scratch: the columns' sums (segregation)
   ErosionByStress<D> erosion_;  // phase_change.criterion: stress
   std::vector<Vec<D>> bed_force_;         // scratch: the force each particle puts on the static bed
   std::vector<std::uint8_t> failed_;      // scratch: static particles their column's stress fails

@@ -1,63 +1,110 @@
 // Grain-size segregation in the debris (pore_pressure.segregation > 0; docs/model.md,
 // "Segregation"): the coarse grains rise to the surface of a shearing flow, where it is
 // fastest, so they travel ahead of the mixture and gather at the front (Gray & Kokelaar
-// 2010, J. Fluid Mech. 652: 105-137; as D-Claw carries it). Each particle is a parcel
-// of the mixture with a coarse fraction chi; the coarse grains move through the parcels
-// with the flux
+// 2010, J. Fluid Mech. 652: 105-137; as D-Claw carries it). It is a depth-averaged law,
+// so it is taken on the flow's columns (physics/flow_columns.hpp, `pore_pressure.column`
+// wide, independent of dp): each column has its depth h = V/A, its coarse fraction chi =
+// sum m_i chi_i / sum m_i and its depth-averaged velocity U, and across the face between two
+// neighbouring columns a and b (b the next along x, or y in 3-D) the coarse grains move
+// relative to the mixture with the flux (volume per time and width)
 //
-//   F = beta chi (1 - chi) u,    dchi/dt = -div F,
+//   q = beta U min(h_a, h_b) chi_up (1 - chi_down),   beta in [0, 1] (0 plug flow, 1 simple shear),
 //
-// beta in [0, 1] the shape of the velocity profile (0 plug flow, 1 simple shear), u the
-// parcel's velocity relative to the bed. Between two parcels the coarse grains of the
-// one upstream swap places with the fines of the one downstream: with
-//   s_ij = 2 beta (m_j / rho_ij) ((u_i + u_j)/2) . (-grad_i W_ij)   (> 0: i downstream of j),
-//   dchi_i/dt = sum_j [ max(s_ij, 0) chi_j (1 - chi_i) + min(s_ij, 0) chi_i (1 - chi_j) ],
-// (rho_ij the pair's mean density) the SPH divergence of F with chi (1 - chi) taken
-// upwind: m_i s_ij = -m_j s_ji, so the exchanges are antisymmetric (sum m chi is kept), nothing enters a parcel that is all coarse or leaves one
-// that has none, so chi stays in [0, 1]; where chi is uniform the sum is zero inside the
-// flow, and at the front, where no parcel takes the flux on, the coarse grains gather
-// while the tail loses them. The coarse fraction raises the permeability
-// (rheology/pore_pressure.hpp), so the front drains.
+// U the volume-weighted mean of the two columns' velocities along the face normal, chi_up
+// the upstream column's and chi_down the downstream one's (upwind: nothing leaves a column
+// without coarse grains or enters one that has only coarse grains), and the same volume
+// of fines moves back. An empty neighbour takes nothing, so at the front the coarse grains
+// gather while the tail loses them. A column's change of coarse mass dC (q dt times the
+// two columns' mean density) goes to its particles in proportion to the room each has:
+// chi_i += dC/M (1 - chi_i)/(1 - chi) when it gains, chi_i += dC/M chi_i/chi when it
+// loses (M the column's mass); so sum m chi changes by exactly dC (the coarse grains are
+// kept) and chi stays in [0, 1] while beta |U| dt / w < 1/2 (about
+// 0.002 on the flume). Nothing is exchanged inside a column, so nothing moves where the
+// flow is uniform, and a particle's own velocity, which carries the flow's shear and
+// noise at the scale of dp, does not enter. The coarse fraction raises the permeability
+// (rheology/pore_pressure.hpp), so the front drains. The sums run in particle order on
+// one thread, so the result does not depend on the thread count.
 #pragma once
 
-#include "core/kernel.hpp"
-#include "core/neighbour_list.hpp"
-#include "core/parallel.hpp"
+#include "core/domain.hpp"
 #include "core/particles.hpp"
+#include "physics/flow_columns.hpp"
 #include "physics/material.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 namespace df {
 
 template <int D>
-void segregation_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
-                      const std::vector<Material>& materials, Real dt, std::vector<Real>& rate) {
-  const std::size_t n = P.size();
-  rate.assign(n, 0.0);
-  const auto beta_of = [&](std::size_t i) -> Real {
-    const Material& m = materials[P.material[i]];
-    return moves(P.phase[i]) && m.segregates() ? m.pore->segregation : 0.0;
-  };
-  for_each_particle(n, [&](std::size_t i) {
-    const Real beta = beta_of(i);
-    if (beta <= 0) return;
-    const Real chi_i = P.coarse[i];
-    Real r = 0;
-    nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& x_ij, Real r2) {
-      if (P.material[j] != P.material[i] || !moves(P.phase[j])) return;
-      const Real chi_j = P.coarse[j];
-      const Real V_j = 2.0 * P.mass[j] / (P.rho[i] + P.rho[j]);  // m_j / rho_ij: sum m chi is kept exactly
-      const Real s_ij = -beta * V_j * (P.v[i] + P.v[j]).dot(kernel.gradient_factor(std::sqrt(r2)) * x_ij);
-      r += s_ij > 0 ? s_ij * chi_j * (1.0 - chi_i) : s_ij * chi_i * (1.0 - chi_j);
-    });
-    rate[i] = r;
-  });
-  for_each_particle(n, [&](std::size_t i) {
-    if (rate[i] != 0) P.coarse[i] = std::clamp<Real>(P.coarse[i] + dt * rate[i], 0.0, 1.0);
-  });
+struct SegregationScratch {
+  std::vector<Real> volume, mass, coarse, change;
+  std::vector<Vec<D>> velocity;
+};
+
+// The coarse volume that crosses the face from column a to column b (b the next along
+// axis) in dt, per unit width of the face (negative: from b to a).
+inline Real coarse_exchange(Real beta, Real U, Real h_a, Real h_b, Real chi_a, Real chi_b, Real dt) {
+  const Real h = std::min(h_a, h_b);
+  return dt * beta * U * h * (U > 0 ? chi_a * (1.0 - chi_b) : chi_b * (1.0 - chi_a));
+}
+
+template <int D>
+void segregation_pass(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& domain, Real dt,
+                      SegregationScratch<D>& s) {
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    if (!materials[k].segregates()) continue;
+    const PorePressureConfig& c = *materials[k].pore;
+    const FlowColumns<D> cols(domain, c.column);
+    const std::size_t nc = cols.size();
+    const auto mine = [&](std::size_t i) { return P.material[i] == k && moves(P.phase[i]); };
+    s.volume.assign(nc, 0.0);
+    s.mass.assign(nc, 0.0);
+    s.coarse.assign(nc, 0.0);
+    s.change.assign(nc, 0.0);
+    s.velocity.assign(nc, Vec<D>::Zero());
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!mine(i)) continue;
+      const std::size_t col = cols.of(P.x[i]);
+      const Real V = P.mass[i] / P.rho[i];
+      s.volume[col] += V;
+      s.mass[col] += P.mass[i];
+      s.coarse[col] += P.mass[i] * P.coarse[i];
+      s.velocity[col] += V * P.v[i];
+    }
+    for (std::size_t col = 0; col < nc; ++col)
+      if (s.volume[col] > 0) s.velocity[col] /= s.volume[col];
+    const Real face_width = D == 3 ? cols.w : 1.0;  // per metre of width in 2-D
+    const auto face = [&](std::size_t a, std::size_t b, int axis) {
+      const Real Va = s.volume[a], Vb = s.volume[b];
+      if (Va <= 0 || Vb <= 0) return;
+      const Real U = (Va * s.velocity[a][axis] + Vb * s.velocity[b][axis]) / (Va + Vb);
+      const Real rho = (s.mass[a] + s.mass[b]) / (Va + Vb);  // the coarse volume as mass
+      const Real q = rho * face_width *
+                     coarse_exchange(c.segregation, U, Va / cols.area(), Vb / cols.area(), s.coarse[a] / s.mass[a],
+                                     s.coarse[b] / s.mass[b], dt);
+      s.change[a] -= q;
+      s.change[b] += q;
+    };
+    for (std::size_t j = 0; j < cols.ny; ++j)
+      for (std::size_t i = 0; i < cols.nx; ++i) {
+        const std::size_t a = i + cols.nx * j;
+        if (i + 1 < cols.nx) face(a, a + 1, 0);
+        if constexpr (D == 3)
+          if (j + 1 < cols.ny) face(a, a + cols.nx, 1);
+      }
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!mine(i)) continue;
+      const std::size_t col = cols.of(P.x[i]);
+      const Real dC = s.change[col];
+      if (dC == 0) continue;
+      const Real chi = s.coarse[col] / s.mass[col], per_mass = dC / s.mass[col];
+      Real& chi_i = P.coarse[i];
+      if (dC > 0 && chi < 1) chi_i += per_mass * (1.0 - chi_i) / (1.0 - chi);
+      if (dC < 0 && chi > 0) chi_i += per_mass * chi_i / chi;
+      chi_i = std::clamp<Real>(chi_i, 0.0, 1.0);
+    }
+  }
 }
 
 }  // namespace df

@@ -1,5 +1,6 @@
 // The debris's evolving pore pressure (rheology/pore_pressure.hpp) against hand values of
 // its formulas, with the SGM values of George & Iverson 2014, Table 2 (the defaults).
+#include "physics/segregation_pass.hpp"
 #include "rheology/pore_pressure.hpp"
 
 #include <gtest/gtest.h>
@@ -70,6 +71,19 @@ TEST(PorePressure, CoarseFrontDrainsFasterAndToLess) {
   // off (segregation 0) chi changes nothing
   EXPECT_DOUBLE_EQ(pore::permeability(sgm, m, 1.0), 2.5e-11);
   EXPECT_DOUBLE_EQ(pore::drained(sgm, p, rho, 1.0), (1 - 1100 / rho) * p);
+}
+
+// The coarse grains' flux across a face between two columns (physics/segregation_pass.hpp):
+// q dt = dt beta U min(h_a, h_b) chi_up (1 - chi_down), upwind: with the flow (U > 0) from
+// a to b, 0.01 * 0.5 * 2 * 0.1 * 0.6 * (1 - 0.3) = 4.2e-4; against it, from b to a,
+// -0.01 * 0.5 * 2 * 0.1 * 0.3 * (1 - 0.6) = -1.2e-4; nothing leaves a column without coarse
+// grains or enters one that has only coarse grains, and nothing crosses in plug flow.
+TEST(Segregation, ColumnExchangeIsUpwind) {
+  EXPECT_NEAR(coarse_exchange(0.5, 2.0, 0.2, 0.1, 0.6, 0.3, 0.01), 4.2e-4, 1e-15);
+  EXPECT_NEAR(coarse_exchange(0.5, -2.0, 0.2, 0.1, 0.6, 0.3, 0.01), -1.2e-4, 1e-15);
+  EXPECT_EQ(coarse_exchange(0.5, 2.0, 0.2, 0.1, 0.0, 0.3, 0.01), 0.0);
+  EXPECT_EQ(coarse_exchange(0.5, 2.0, 0.2, 0.1, 0.6, 1.0, 0.01), 0.0);
+  EXPECT_EQ(coarse_exchange(0.0, 2.0, 0.2, 0.1, 0.6, 0.3, 0.01), 0.0);
 }
 
 }  // namespace
