@@ -80,32 +80,43 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
       if (flowing(i) && in_window(P.x[i])) window.push_back(i);
     // the basal normal stress: the weight of the flow over the window, its bed-normal part,
     // per bed area (what the flume's load cells read of a flow nearly parallel to the bed)
-    Real sigma = 0, base = std::numeric_limits<Real>::max();
-    for (const std::size_t i : window) {
-      sigma += P.mass[i] * g_normal / area;
-      base = std::min(base, P.x[i][D - 1]);
-    }
-    // the basal pore-pressure ratio, at the level of the lowest particles (those within one
-    // spacing of the window's lowest): 1 - sum sigma'_j / sum w_j, w_j the weight of the
-    // flow above particle j per area (the rows above it and half its own: the total
-    // stress at its centre), sigma'_j its effective pressure where the pore pressure
-    // evolves, else (1 - lambda_j) w_j. Both are smooth; the particles' own pressure,
-    // acoustic noise of several kPa, is not used.
-    Real effective = 0, total = 0;
+    Real sigma = 0;
+    for (const std::size_t i : window) sigma += P.mass[i] * g_normal / area;
+    // the basal pore pressure, sigma less the effective stress at the bed: the particles'
+    // effective pressure sigma'_j (where the pore pressure evolves; else (1 - lambda_j) w_j)
+    // against the weight above them w_j (the rows above and half their own: the total
+    // stress at their centre), fitted by a line sigma' = a + b w over the window and
+    // taken at w = sigma. A drained or constant-ratio column (sigma' proportional to w)
+    // and a self-regulated one (sigma' the same at every depth) both come out exact; a
+    // window one row deep takes its mean sigma'. Both are smooth: the particles' own
+    // pressure, with its acoustic noise of several kPa, is not used.
+    Real sw = 0, sww = 0, ss = 0, sws = 0;
     for (const std::size_t j : window) {
       const Real z = P.x[j][D - 1];
-      if (z > base + dp) continue;
       Real above = 0;
       for (const std::size_t k : window)
         above += P.mass[k] * g_normal * std::clamp<Real>((P.x[k][D - 1] - z) / dp + 0.5, 0.0, 1.0);
       above /= area;
-      effective += mats[P.material[j]].pore ? P.sigma_eff[j] : (1.0 - P.lambda[j]) * above;
-      total += above;
+      const Real effective = mats[P.material[j]].pore ? P.sigma_eff[j] : (1.0 - P.lambda[j]) * above;
+      sw += above;
+      sww += above * above;
+      ss += effective;
+      sws += above * effective;
     }
-    const Real ratio = total > 0 ? std::clamp<Real>(1.0 - effective / total, 0.0, 1.0) : 0.0;
+    Real pbed = 0;
+    if (!window.empty()) {
+      const Real count = static_cast<Real>(window.size());
+      const Real w_mean = sw / count, s_mean = ss / count;
+      const Real var = sww / count - w_mean * w_mean, cov = sws / count - w_mean * s_mean;
+      // one row's weight, rho g dp: a window two rows deep has var = row^2/4
+      const Real row = g_normal * P.mass[window.front()] / std::pow(dp, D - 1);
+      const Real slope = var > 0.05 * row * row ? cov / var : 0.0;
+      const Real at_bed = s_mean + slope * (sigma - w_mean);
+      pbed = sigma - std::clamp<Real>(at_bed, 0.0, sigma);
+    }
     add(gauge_name("h", xg).c_str(), volume / area);
     add(gauge_name("sigma", xg).c_str(), sigma);
-    add(gauge_name("pbed", xg).c_str(), ratio * sigma);
+    add(gauge_name("pbed", xg).c_str(), pbed);
   }
   return d;
 }

@@ -22,10 +22,10 @@ namespace df {
 // flowing material in the window |x - x_g| < w/2, across the centre band in 3-D, per unit
 // area), the basal normal stress sigma_<x_g> (the bed-normal weight of that flowing
 // material per unit area, gravity's last component being the bed normal in the flume's
-// bed-aligned frame) and the basal pore pressure pbed_<x_g> (sigma times the pore-pressure
-// ratio at the level of the lowest particles, 1 - sum sigma'_j / sum w_j, w_j the weight
-// of the flow above particle j, sigma'_j the effective pressure of a debris whose pore
-// pressure evolves, else (1 - lambda_j) w_j).
+// bed-aligned frame) and the basal pore pressure pbed_<x_g> (sigma less the effective
+// stress at the bed: the particles' effective pressure, sigma'_j where the pore pressure
+// evolves, else (1 - lambda_j) w_j, fitted against the weight above them w_j by a line
+// and taken at w = sigma).
 // `removed`: particles that have left the domain so far.
 template <int D>
 DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,

@@ -49,6 +49,11 @@ StateView output_view(const OutputSources<D>& in) {
   add("mu_eff", FieldType::Float64, 1, P.mu_eff.data());
   add("tau_y", FieldType::Float64, 1, P.tau_y.data());
   add("shear_rate", FieldType::Float64, 1, P.shear_rate.data());
+  if (std::any_of(in.materials.begin(), in.materials.end(), [](const Material& m) { return m.pore.has_value(); })) {
+    // the evolving pore pressure's state: sigma' (Pa) and the solid fraction m
+    add("effective_pressure", FieldType::Float64, 1, P.sigma_eff.data());
+    add("solid_fraction", FieldType::Float64, 1, P.solid_frac.data());
+  }
   if (std::any_of(in.materials.begin(), in.materials.end(), [](const Material& m) { return m.segregates(); }))
     add("coarse", FieldType::Float64, 1, P.coarse.data());  // the coarse fraction, where it evolves
   return s;

@@ -9,6 +9,9 @@
 // the gauge takes: 0.528), at the start and after 20 steps.
 // The wall particles' own pressure, which the gauges read before, is extrapolated from
 // the flow to each wall layer's depth, and read 27 % high at dp 0.1 and 15 % at 0.05 here.
+#include "core/cell_grid.hpp"
+#include "core/neighbour_list_impl.hpp"
+#include "diagnostics/flow_diagnostics.hpp"
 #include "sim_support.hpp"
 
 #include <gtest/gtest.h>
@@ -49,6 +52,54 @@ TEST(FlowGauges, BasalStressIsTheWeightAndThePorePressureItsShare) {
       EXPECT_NEAR(sigma / (rho * g * H), 1.0, 0.01) << "dp " << dp;
       EXPECT_NEAR(pbed / sigma, ratio, 0.005) << "dp " << dp;
     }
+  }
+}
+
+// The effective stress at the bed, from a column's own profile: on a 0.4 m lattice layer
+// (dp 0.05, 2076 kg/m^3, 9.81 m/s^2, so sigma = 8146.2 Pa) given sigma' by hand, the
+// gauge's basal pore pressure must be sigma less sigma' extrapolated to the bed, to
+// round-off: a drained profile, sigma' = 0.47 w (w the weight above a particle), gives
+// 0.53 sigma; a self-regulated one, sigma' = 300 Pa at every depth, sigma - 300; a mixed
+// one, sigma' = 300 + 0.2 w, 0.8 sigma - 300. (The lowest particles alone, 1 - sigma'/w at
+// their centres, would read the self-regulated ratio 0.003 low here, and 0.14 low in the
+// flume's 0.1 m flow at dp 0.1 with its sigma' of 250 Pa.)
+TEST(FlowGauges, EffectiveStressIsTakenAtTheBedAlongTheColumnsProfile) {
+  const double dp = 0.05, rho = 2076, g = 9.81, H = 0.4;
+  Domain<2> dom;
+  dom.lo = Vec<2>(-0.5, -0.5);
+  dom.hi = Vec<2>(4.5, 1.0);
+  Particles<2> P;
+  for (int r = 0; r < 8; ++r)
+    for (int c = 0; c < 80; ++c)
+      P.push_back(Vec<2>((c + 0.5) * dp, (r + 0.5) * dp), Vec<2>::Zero(), rho, rho * dp * dp, 0, Phase::Fluid);
+  P.resize_derived();
+  const double support = 2 * std::sqrt(2.0) * dp;
+  CellGrid<2> grid(dom, support);
+  std::vector<std::uint32_t> order;
+  grid.sort_order(P.x, order);
+  P.permute(order, true);
+  NeighbourList<2> nlist(dom, support, 0.0);
+  nlist.build(grid, P.x, [](std::size_t) { return false; });
+  std::vector<Material> mats(1);
+  mats[0].pore = PorePressureConfig{};
+  DiagnosticsConfig cfg;
+  cfg.gauges = {2.0};
+  cfg.gauge_width = 1.0;
+  const double sigma = rho * g * H;
+  const auto weight_above = [&](std::size_t i) { return rho * g * (H - P.x[i][1]); };
+  struct Profile {
+    const char* name;
+    double a, b;  // sigma' = a + b w
+  };
+  for (const Profile& f : {Profile{"drained", 0.0, 0.47}, Profile{"self-regulated", 300.0, 0.0},
+                           Profile{"mixed", 300.0, 0.2}}) {
+    for (std::size_t i = 0; i < P.size(); ++i) P.sigma_eff[i] = f.a + f.b * weight_above(i);
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -g), dp, 0);
+    const double expect = sigma - (f.a + f.b * sigma);
+    std::printf("%s: sigma %.2f Pa (rho g H %.2f), pbed %.2f Pa (expected %.2f)\n", f.name, column(d, "sigma_2"),
+                sigma, column(d, "pbed_2"), expect);
+    EXPECT_NEAR(column(d, "sigma_2"), sigma, 1e-9 * sigma);
+    EXPECT_NEAR(column(d, "pbed_2"), expect, 1e-9 * sigma) << f.name;
   }
 }
 
