@@ -14,7 +14,8 @@ modelled side by side:
     (measured and modelled each after its own arrival: the mean of pbed over the mean of
     sigma in the second), where the run has the columns sigma_<x> and pbed_<x>.
 With --plots it writes flow_thickness_x32m.png and flow_thickness_x66m.png (runs against
-the data's mean and standard-deviation band), front_position.png (x(t) of all runs) and
+the data's mean and standard-deviation band; below it, where the run has them, the basal
+normal stress and pore pressure against the measured, all averaged as h is), front_position.png (x(t) of all runs) and
 pore_pressure_ratio.png (the one-second means).
 The modelled h(t) is first averaged over a centred window of --smooth seconds (0.25 by
 default): the measured series is the mean of 28 experiments, smooth, while a single
@@ -189,6 +190,8 @@ def compare(run, data_dir, width, cols=None):
             tp, sp, pp = pressures
             out["gauges"][x]["ratio"] = (ratio_means(tp, sp, pp, a_m),
                                          ratio_means(t, cols["sigma_%d" % x], cols["pbed_%d" % x], a_s))
+            out["gauges"][x]["stress"] = ((tp, sp, pp), (smooth(t, [v / 1000.0 for v in cols["sigma_%d" % x]], width),
+                                                         smooth(t, [v / 1000.0 for v in cols["pbed_%d" % x]], width)))
     return out
 
 
@@ -219,19 +222,39 @@ def plots(results, out_dir, labels):
     import matplotlib.pyplot as plt
     os.makedirs(out_dir, exist_ok=True)
     for x in GAUGES:
-        fig, ax = plt.subplots(figsize=(8, 4))
+        stress = [r for r in results if "stress" in r["gauges"][x]]
+        if stress:  # the thickness above, the basal normal stress and pore pressure below
+            fig, (ax, bx) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
+        else:
+            fig, ax = plt.subplots(figsize=(8, 4))
         td, hd, sd = results[0]["gauges"][x]["data"]
         ax.fill_between(td, [a - b for a, b in zip(hd, sd)], [a + b for a, b in zip(hd, sd)], color="0.85",
                         label="measured, mean +- 1 SD")
         ax.plot(td, hd, color="k", lw=1.5, label="measured, mean")
         for r, label in zip(results, labels):
             ax.plot(r["t"], r["gauges"][x]["h"], lw=1.5, label=label)
-        ax.set_xlabel("time since the gate opened (s)")
         ax.set_ylabel("flow thickness (m)")
         ax.set_title("flow thickness at x = %d m" % x)
         ax.set_xlim(0, max(td[-1], results[0]["t"][-1]))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
+        if stress:
+            (tp, sp, pp), _ = stress[0]["gauges"][x]["stress"]
+            bx.plot(tp, sp, color="k", lw=1.3, label="measured normal stress")
+            bx.plot(tp, pp, color="k", lw=1.3, ls=":", label="measured pore pressure")
+            for k, (r, label) in enumerate(zip(results, labels)):
+                if "stress" not in r["gauges"][x]:
+                    continue
+                _, (sm, pm) = r["gauges"][x]["stress"]
+                bx.plot(r["t"], sm, color="C%d" % k, lw=1.3, label="%s: normal stress" % label)
+                bx.plot(r["t"], pm, color="C%d" % k, lw=1.3, ls=":", label="%s: pore pressure" % label)
+            bx.set_ylabel("basal stress (kPa)")
+            bx.set_title("basal normal stress and pore pressure at x = %d m" % x)
+            bx.grid(alpha=0.3)
+            bx.legend(fontsize=7, ncol=2)
+            bx.set_xlabel("time since the gate opened (s)")
+        else:
+            ax.set_xlabel("time since the gate opened (s)")
         fig.tight_layout()
         fig.savefig(os.path.join(out_dir, "flow_thickness_x%dm.png" % x), dpi=110)
         plt.close(fig)
