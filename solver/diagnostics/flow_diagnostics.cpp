@@ -71,17 +71,19 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
       return true;
     };
     const Real area = D == 3 ? w * 2 * band : w;
-    const Real volume = reduce_sum<Real>(
-        n, 0.0, [&](std::size_t i) { return flowing(i) && in_window(P.x[i]) ? P.mass[i] / P.rho[i] : 0.0; });
     // the flowing particles in the window, in particle order (the sums below then do not
     // depend on the thread count)
     std::vector<std::size_t> window;
     for (std::size_t i = 0; i < n; ++i)
       if (flowing(i) && in_window(P.x[i])) window.push_back(i);
-    // the basal normal stress: the weight of the flow over the window, its bed-normal part,
-    // per bed area (what the flume's load cells read of a flow nearly parallel to the bed)
-    Real sigma = 0;
-    for (const std::size_t i : window) sigma += P.mass[i] * g_normal / area;
+    // the thickness, its volume per area; the basal normal stress, the bed-normal weight of
+    // the flow over the window per bed area (what the flume's load cells read of a flow
+    // nearly parallel to the bed)
+    Real volume = 0, sigma = 0;
+    for (const std::size_t i : window) {
+      volume += P.mass[i] / P.rho[i];
+      sigma += P.mass[i] * g_normal / area;
+    }
     // the basal pore pressure, sigma less the effective stress at the bed: the particles'
     // effective pressure sigma'_j (where the pore pressure evolves; else (1 - lambda_j) w_j)
     // against the weight above them w_j (the rows above and half their own: the total

@@ -37,14 +37,14 @@ struct FlowColumns {
 };
 
 // The depth-averaged velocity of each column: sum V_i v_i / sum V_i over its moving
-// particles (zero in an empty column).
-template <int D>
+// particles for which keep(i) holds (all of them by default; zero in an empty column).
+template <int D, class Keep>
 void column_mean_velocity(const Particles<D>& P, const FlowColumns<D>& cols, std::vector<Vec<D>>& mean,
-                          std::vector<Real>& volume) {
+                          std::vector<Real>& volume, Keep&& keep) {
   mean.assign(cols.size(), Vec<D>::Zero());
   volume.assign(cols.size(), 0.0);
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!moves(P.phase[i])) continue;
+    if (!moves(P.phase[i]) || !keep(i)) continue;
     const std::size_t c = cols.of(P.x[i]);
     const Real V = P.mass[i] / P.rho[i];
     mean[c] += V * P.v[i];
@@ -52,6 +52,12 @@ void column_mean_velocity(const Particles<D>& P, const FlowColumns<D>& cols, std
   }
   for (std::size_t c = 0; c < mean.size(); ++c)
     if (volume[c] > 0) mean[c] /= volume[c];
+}
+
+template <int D>
+void column_mean_velocity(const Particles<D>& P, const FlowColumns<D>& cols, std::vector<Vec<D>>& mean,
+                          std::vector<Real>& volume) {
+  column_mean_velocity(P, cols, mean, volume, [](std::size_t) { return true; });
 }
 
 }  // namespace df

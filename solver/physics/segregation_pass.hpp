@@ -58,22 +58,16 @@ void segregation_pass(Particles<D>& P, const std::vector<Material>& materials, c
     const FlowColumns<D> cols(domain, c.column);
     const std::size_t nc = cols.size();
     const auto mine = [&](std::size_t i) { return P.material[i] == k && moves(P.phase[i]); };
-    s.volume.assign(nc, 0.0);
+    column_mean_velocity(P, cols, s.velocity, s.volume, [&](std::size_t i) { return P.material[i] == k; });
     s.mass.assign(nc, 0.0);
     s.coarse.assign(nc, 0.0);
     s.change.assign(nc, 0.0);
-    s.velocity.assign(nc, Vec<D>::Zero());
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (!mine(i)) continue;
       const std::size_t col = cols.of(P.x[i]);
-      const Real V = P.mass[i] / P.rho[i];
-      s.volume[col] += V;
       s.mass[col] += P.mass[i];
       s.coarse[col] += P.mass[i] * P.coarse[i];
-      s.velocity[col] += V * P.v[i];
     }
-    for (std::size_t col = 0; col < nc; ++col)
-      if (s.volume[col] > 0) s.velocity[col] /= s.volume[col];
     const Real face_width = D == 3 ? cols.w : 1.0;  // per metre of width in 2-D
     const auto face = [&](std::size_t a, std::size_t b, int axis) {
       const Real Va = s.volume[a], Vb = s.volume[b];
