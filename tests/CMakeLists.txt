@@ -14,6 +14,7 @@ add_executable(debrisflow_unit_tests
   unit/geometry_test.cpp
   unit/kernel_test.cpp
   unit/laws_test.cpp
+  unit/neighbour_list_test.cpp
   unit/operators_test.cpp
   unit/pore_pressure_test.cpp
   unit/rheology_test.cpp

@@ -97,6 +97,7 @@ struct NumericsConfig {
   Integrator integrator = Integrator::Verlet;
   int verlet_steps = 40;
   Real neighbour_skin = 0.15;  // Verlet-list skin, as a fraction of the support 2h
+  NeighbourSearch neighbour_search = NeighbourSearch::Lists;  // lists, or cells (no lists held)
   Real dt_max = 0;             // 0 = no upper bound on the time step
   Real dt_fixed = 0;           // > 0: this time step, whatever the stability limits say
 };

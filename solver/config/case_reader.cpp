@@ -119,6 +119,8 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
     n.fail("verlet_steps", "only used with integrator: verlet");
   nc.verlet_steps = n.integer("verlet_steps", 40, Range::between(1, 1000));
   nc.neighbour_skin = n.real("neighbour_skin", 0.15, Range::between(0, 1));
+  nc.neighbour_search = n.choice<NeighbourSearch>(
+      "neighbour_search", {{"lists", NeighbourSearch::Lists}, {"cells", NeighbourSearch::Cells}}, NeighbourSearch::Lists);
   nc.dt_max = n.real("dt_max", 0.0, Range::non_negative());
   nc.dt_fixed = n.real("dt_fixed", 0.0, Range::non_negative());
   n.finish();

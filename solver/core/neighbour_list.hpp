@@ -1,15 +1,24 @@
-// Verlet neighbour lists: for every particle, the particles within support + skin,
-// found through the cell grid when the list is built. The list stays valid while no
-// particle has moved half the skin since the build (no pair can then have come from
-// beyond support + skin to within the support). Between builds the particle order is
-// fixed, so each particle always visits its neighbours in the same order.
+// The neighbours of each particle, found in one of two ways (NeighbourSearch):
+//  - lists: Verlet lists, for every particle the particles within support + skin, found
+//    through the cell grid when the list is built (about 350 B a particle in 3-D);
+//  - cells: no lists; each visit walks the 3^D cells (support + skin wide) the particle
+//    was in at the build, over the particles sorted then, and tests the distance now of
+//    those the build marked in a bit mask (one bit per particle of the walk: about 70 B
+//    a particle in 3-D, against the lists' 350).
+// Both stay valid while no particle has moved half the skin since the build (no pair can
+// then have come from beyond support + skin to within the support), and both visit the
+// same neighbours in the same order (the lists are the cell walk at the build, filtered
+// by distance), so results are bitwise the same whichever is used. Between builds the
+// particle order is fixed, so each particle always visits its neighbours in that order.
 #pragma once
 
 #include "core/cell_grid.hpp"
 #include "core/domain.hpp"
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace df {
@@ -17,10 +26,15 @@ namespace df {
 template <int D>
 class NeighbourList {
  public:
-  NeighbourList(const Domain<D>& domain, Real support, Real skin)
-      : domain_(domain), support2_(support * support), skin_(skin), periodic_(domain.any_periodic()) {}
+  NeighbourList(const Domain<D>& domain, Real support, Real skin, NeighbourSearch search = NeighbourSearch::Lists)
+      : domain_(domain),
+        support2_(support * support),
+        skin_(skin),
+        periodic_(domain.any_periodic()),
+        cells_(search == NeighbourSearch::Cells) {}
 
   Real skin() const { return skin_; }
+  NeighbourSearch search() const { return cells_ ? NeighbourSearch::Cells : NeighbourSearch::Lists; }
   std::size_t entries() const {
     std::size_t total = 0;
     for (const auto& b : blocks_) total += b.size();
@@ -30,6 +44,8 @@ class NeighbourList {
 
   // Builds the lists for positions x, sorted by the grid's last sort_order. Pairs of two
   // particles for which wall(i) is true are left out (two fixed walls exchange nothing).
+  // With cells, keeps a reference to the grid, which must not be sorted again before the
+  // next build.
   template <class Wall>
   void build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall);
 
@@ -42,6 +58,7 @@ class NeighbourList {
   // True if pred(j) holds for some listed j (within support + skin; no distance test).
   template <class Pred>
   bool any_listed(std::size_t i, Pred&& pred) const {
+    if (cells_) return any_in_cells(i, pred);
     const std::uint32_t* list = blocks_[i >> kBlockBits].data();
     for (std::uint32_t k = begin(i), end = offset_[i]; k < end; ++k)
       if (pred(static_cast<std::size_t>(list[k]))) return true;
@@ -51,6 +68,10 @@ class NeighbourList {
   // fn(j, r_ij, r2) for every listed j with |r_ij| < support (nearest image).
   template <class Fn>
   [[gnu::flatten]] void for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
+    if (cells_) {
+      walk_cells(i, x, fn);
+      return;
+    }
     const Vec<D> xi = x[i];
     const std::uint32_t* list = blocks_[i >> kBlockBits].data();
     const std::uint32_t end = offset_[i];
@@ -64,6 +85,53 @@ class NeighbourList {
   }
 
  private:
+  // cells: fn(j) for every candidate j whose bit is set in i's mask, in the walk's order
+  // (the 3^D cells of i's cell at the build, particles by index); stops once fn returns
+  // true. A candidate is a bit: the q-th particle of the walk is bit q of i's mask.
+  template <class Fn>
+  bool for_each_marked(std::size_t i, Fn&& fn) const {
+    const std::uint64_t* mask = masks_.data() + mask_begin_[i];
+    if (mask_begin_[i + 1] == mask_begin_[i]) return false;  // a wall among walls: nothing
+    const std::uint32_t slot = cell_slot_[i];
+    std::uint32_t q = 0;  // bit of the range's first particle
+    for (std::uint32_t k = range_begin_[slot], kend = range_begin_[slot + 1]; k < kend; ++k) {
+      const std::uint32_t b = ranges_[k].first, len = ranges_[k].second - b;
+      for (std::uint32_t t = 0; t < len;) {
+        const std::uint32_t bit = q + t, off = bit & 63u;
+        const std::uint32_t take = std::min<std::uint32_t>(64u - off, len - t);
+        std::uint64_t bits = mask[bit >> 6] >> off;
+        if (take < 64) bits &= (std::uint64_t{1} << take) - 1;
+        while (bits) {
+          const std::uint32_t j = b + t + static_cast<std::uint32_t>(__builtin_ctzll(bits));
+          bits &= bits - 1;
+          if (fn(j)) return true;
+        }
+        t += take;
+      }
+      q += len;
+    }
+    return false;
+  }
+
+  // cells: the list build's walk at the build's cells, over the marked candidates, each
+  // tested against the positions now
+  template <class Fn>
+  void walk_cells(std::size_t i, const std::vector<Vec<D>>& x, Fn& fn) const {
+    const Vec<D> xi = x[i];
+    for_each_marked(i, [&](std::uint32_t j) {
+      Vec<D> r = xi - x[j];
+      if (periodic_) r = nearest_image(r);
+      const Real r2 = r.squaredNorm();
+      if (r2 < support2_) fn(static_cast<std::size_t>(j), r, r2);
+      return false;
+    });
+  }
+
+  template <class Pred>
+  bool any_in_cells(std::size_t i, Pred& pred) const {
+    return for_each_marked(i, [&](std::uint32_t j) { return static_cast<bool>(pred(static_cast<std::size_t>(j))); });
+  }
+
   // The lists are held in blocks of 2^kBlockBits consecutive particles, each block's
   // lists one after the other in its own array: a build writes each block in one scan
   // (no count scan before it, no copy after it), and a particle's list is in the order of
@@ -90,6 +158,13 @@ class NeighbourList {
   Real support2_;
   Real skin_;
   bool periodic_;
+  bool cells_;                                   // NeighbourSearch::Cells
+  const CellGrid<D>* grid_ = nullptr;            // cells: the grid of the last build
+  std::vector<std::uint32_t> mask_begin_;        // cells: size n + 1, each particle's first word in masks_
+  std::vector<std::uint64_t> masks_;             // cells: one bit per candidate of each particle's walk
+  std::vector<std::uint32_t> cell_slot_;         // cells: each particle's cell, among the occupied ones
+  std::vector<std::uint32_t> range_begin_;       // cells: each occupied cell's first entry in ranges_
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // cells: its walk, [begin, end) ranges merged
   std::vector<std::uint32_t> offset_;               // size n: end of each list in its block
   std::vector<std::vector<std::uint32_t>> blocks_;  // the lists, block by block
   std::vector<Vec<D>> x_ref_;  // positions at the last build

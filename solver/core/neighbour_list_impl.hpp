@@ -28,6 +28,65 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
                                   [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) { count += others[e] - others[b]; });
     return count == 0;
   };
+  x_ref_ = x;
+  ++builds_;
+  if (cells_) {  // no lists: a bit for each particle of the walk that a list would hold
+    grid_ = &grid;
+    // the occupied cells (the particles are sorted by cell) and the walk of each, its
+    // ranges merged where one ends where the next begins (the same particles in the same
+    // order), empty ones dropped
+    cell_slot_.resize(n);
+    range_begin_.assign(1, 0);
+    ranges_.clear();
+    std::vector<std::uint32_t> walk_length;
+    std::array<int, D> cell{};
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::array<int, D> c = grid.cell_of(x[i]);
+      if (i == 0 || c != cell) {
+        cell = c;
+        std::uint32_t length = 0;
+        grid.for_each_neighbour_range(c, [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) {
+          if (e == b) return;
+          length += e - b;
+          if (ranges_.size() > range_begin_.back() && ranges_.back().second == b)
+            ranges_.back().second = e;
+          else
+            ranges_.emplace_back(b, e);
+        });
+        range_begin_.push_back(static_cast<std::uint32_t>(ranges_.size()));
+        walk_length.push_back(length);
+      }
+      cell_slot_[i] = static_cast<std::uint32_t>(walk_length.size() - 1);
+    }
+    ranges_.shrink_to_fit();
+    mask_begin_.resize(n + 1);
+    std::vector<std::uint32_t>& words = mask_begin_;  // first the word count of each particle
+    for_each_particle(n, [&](std::size_t i) {
+      const bool walks = !wall(i) || !only_walls_around(i);
+      words[i + 1] = walks ? (walk_length[cell_slot_[i]] + 63) / 64 : 0;
+    });
+    words[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) words[i + 1] += words[i];  // now where each begins
+    masks_.assign(mask_begin_[n], 0);
+    masks_.shrink_to_fit();
+    for_each_particle(n, [&](std::size_t i) {
+      if (mask_begin_[i + 1] == mask_begin_[i]) return;
+      std::uint64_t* mask = masks_.data() + mask_begin_[i];
+      const bool wall_i = wall(i);
+      const Real reach2 = grid.support() * grid.support();
+      std::uint32_t q = 0;
+      grid.for_each_neighbour_range(grid.cell_of(x[i]), [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
+        // the grid's own test (CellGrid::visit_range), so the marked are the list's entries
+        const Vec<D> xi = x[i] + shift;
+        for (std::uint32_t j = b; j < e; ++j, ++q) {
+          if (j == i || (wall_i && wall(j))) continue;
+          const Vec<D> r = xi - x[j];
+          if (r.squaredNorm() < reach2) mask[q >> 6] |= std::uint64_t{1} << (q & 63u);
+        }
+      });
+    });
+    return;
+  }
   const auto skip = [&](std::size_t i, std::size_t j) { return wall(i) && wall(j); };
   constexpr std::size_t block = std::size_t{1} << kBlockBits;
   const std::size_t nblocks = (n + block - 1) / block;
@@ -47,8 +106,6 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     // a block that outgrew its array doubled it: give back what is more than 1/8 spare
     if (list.capacity() > list.size() + list.size() / 8 + 1024) list.shrink_to_fit();
   });
-  x_ref_ = x;
-  ++builds_;
 }
 
 template <int D>

@@ -31,6 +31,10 @@ enum class Phase : std::uint8_t {
   SedimentMobile = 3,  // bed sediment that has yielded and moves
 };
 
+// How neighbours are found (core/neighbour_list.hpp): Verlet lists, or a walk over the
+// cells at each visit (no lists held; the same neighbours in the same order).
+enum class NeighbourSearch : std::uint8_t { Lists, Cells };
+
 inline constexpr bool moves(Phase p) { return p == Phase::Fluid || p == Phase::SedimentMobile; }
 inline constexpr bool is_sediment(Phase p) { return p == Phase::SedimentStatic || p == Phase::SedimentMobile; }
 

@@ -77,7 +77,11 @@ RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
   e.fields = n * (fb.state + fb.derived + sort_scratch + sim_scratch);
   // lists: the index and the offsets, the positions at the build; the cell grid's key and
   // cursor per particle
-  e.lists = e.list_entries * sizeof(std::uint32_t) + n * (sizeof(std::uint32_t) + vec) + n * 2 * sizeof(std::uint32_t);
+  // (with neighbour_search: cells, no lists: a byte of flags instead of the offsets)
+  const bool cells = cfg.numerics.neighbour_search == NeighbourSearch::Cells;
+  if (cells) e.list_entries = 0;
+  e.lists = e.list_entries * sizeof(std::uint32_t) +
+            n * ((cells ? sizeof(std::uint8_t) : sizeof(std::uint32_t)) + vec) + n * 2 * sizeof(std::uint32_t);
   // set-up: every primitive's seeds at once, the region index and the overlap check's
   // sorted copy of the positions and its order; the lists do not exist yet
   e.setup = n * (sizeof(Seed) + sizeof(std::uint16_t) + vec + sizeof(std::uint32_t));
