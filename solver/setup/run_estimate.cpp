@@ -76,12 +76,19 @@ RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
   const double sim_scratch = sizeof(std::uint32_t) + sizeof(std::uint8_t);
   e.fields = n * (fb.state + fb.derived + sort_scratch + sim_scratch);
   // lists: the index and the offsets, the positions at the build; the cell grid's key and
-  // cursor per particle
-  // (with neighbour_search: cells, no lists: a byte of flags instead of the offsets)
-  const bool cells = cfg.numerics.neighbour_search == NeighbourSearch::Cells;
-  if (cells) e.list_entries = 0;
-  e.lists = e.list_entries * sizeof(std::uint32_t) +
-            n * ((cells ? sizeof(std::uint8_t) : sizeof(std::uint32_t)) + vec) + n * 2 * sizeof(std::uint32_t);
+  // cursor per particle. With neighbour_search: cells, no lists: a mask of one bit per
+  // particle of the walk over the 3^D cells (support + skin wide), in 64-bit words, and
+  // its offset and cell slot, for the particles with something to walk (the moving ones
+  // and the walls next to them: the share above), nothing for a wall among walls.
+  e.lists = n * (vec + 2 * sizeof(std::uint32_t));
+  if (cfg.numerics.neighbour_search == NeighbourSearch::Cells) {
+    const double walk = std::pow(3 * reach / cfg.dp, D);
+    e.list_entries = 0;
+    e.lists += (moving + kWallNeighbourShare * e.boundary) * std::ceil(walk / 64) * sizeof(std::uint64_t) +
+               n * 2 * sizeof(std::uint32_t);
+  } else {
+    e.lists += e.list_entries * sizeof(std::uint32_t) + n * sizeof(std::uint32_t);
+  }
   // set-up: every primitive's seeds at once, the region index and the overlap check's
   // sorted copy of the positions and its order; the lists do not exist yet
   e.setup = n * (sizeof(Seed) + sizeof(std::uint16_t) + vec + sizeof(std::uint32_t));

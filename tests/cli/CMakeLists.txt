@@ -65,7 +65,7 @@ set_tests_properties(cli.refuses_mistaken_dp cli.refuses_more_than_available cli
 # few steps each, about 100k particles so that the data outweigh the program itself).
 add_test(NAME cli.memory_estimate
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DSRC=${PROJECT_SOURCE_DIR} -DTOL_PERCENT=30
-          "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_entrainment_dry.yaml|dp=0.0125|time.end=0.001;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005"
+          "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_entrainment_dry.yaml|dp=0.0125|time.end=0.001;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005|numerics.neighbour_search=cells"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/memory_estimate -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_estimate.cmake)
 set_tests_properties(cli.memory_estimate PROPERTIES LABELS cli PROCESSORS 2 TIMEOUT 600)
 # A viscous-limited run with the Verlet scheme ends with a warning (its leapfrog amplifies
