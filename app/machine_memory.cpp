@@ -61,17 +61,32 @@ void check_memory(const CaseConfig& cfg, const RunEstimate& e, std::optional<dou
     throw CaseError(head.str() + ", more than the 2^32 the solver can index; use a larger dp");
   const double rss = resident_memory();
   const double need = e.peak_bytes();
+  // what the same run needs without the Verlet lists (the same results, slower by 5-15 %)
+  double need_cells = need;
+  if (cfg.numerics.neighbour_search == NeighbourSearch::Lists) {
+    CaseConfig cells = cfg;
+    cells.numerics.neighbour_search = NeighbourSearch::Cells;
+    RunEstimate ec = estimate_run(cells);
+    ec.output = e.output;
+    ec.insitu = e.insitu;
+    need_cells = ec.peak_bytes();
+  }
+  const auto cells_hint = [&](double base, double limit) {
+    return base + need_cells < limit ? ", numerics.neighbour_search: cells (about " + format_bytes(base + need_cells) + ")"
+                                     : std::string();
+  };
   if (max_memory) {
     if (rss + need > *max_memory)
       throw CaseError(head.str() + " and about " + format_bytes(rss + need) +
                       " of memory at peak, more than --max-memory " + format_bytes(*max_memory) +
-                      "; use a larger dp or raise --max-memory");
+                      "; use a larger dp" + cells_hint(rss, *max_memory) + " or raise --max-memory");
     return;
   }
   const std::optional<double> avail = available_memory();
   if (avail && need > *avail)
     throw CaseError(head.str() + " and about " + format_bytes(need) + " more memory at peak, more than the " +
-                    format_bytes(*avail) + " available (MemAvailable); use a larger dp or see --max-memory");
+                    format_bytes(*avail) + " available (MemAvailable); use a larger dp" + cells_hint(0, *avail) +
+                    " or see --max-memory");
 }
 
 }  // namespace df::app

@@ -56,10 +56,16 @@ add_test(NAME cli.refuses_over_max_memory
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
           "-DARGS=--set;dp=1e-4;--max-memory;1G" "-DEXPECT=asks for 4307018 particles .* more than --max-memory 1 GiB"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/max_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+# a 3-D case over the limit with its lists, under it without them: the refusal says so
+add_test(NAME cli.refusal_offers_the_cell_walk
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/bench/cases/dam_break_3d_bench.yaml
+          "-DARGS=--set;dp=0.005;--max-memory;1G" "-DEXPECT=more than --max-memory 1 GiB; use a larger dp, numerics.neighbour_search: cells \\(about [0-9]+ MiB\\) or raise"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cells_hint -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
 add_test(NAME cli.restart_checks_memory
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/restart_memory.cmake)
 set_tests_properties(cli.refuses_mistaken_dp cli.refuses_more_than_available cli.refuses_over_max_memory
+  cli.refusal_offers_the_cell_walk
   cli.restart_checks_memory PROPERTIES LABELS "cli;unit")
 # The estimate against the measured peak (2-D dam break, 2-D flume over an erodible bed, 3-D dam break; a
 # few steps each, about 100k particles so that the data outweigh the program itself).
