@@ -15,25 +15,32 @@ bin="$build/bench/debrisflow-bench"
 repeats="${REPEATS:-3}"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem/{print $2}') GiB"
 echo "build: $build, $repeats repeats each, median shown"
-# case:dp:steps[:symplectic] -- dp chosen for about 10k, 40k, 160k particles (2-D) and 50k,
-# 200k, 1M (3-D), fluid + boundary; the dam breaks use Verlet unless the spec says
-# symplectic (the multi-phase cases are symplectic in their files)
+# case:dp:steps[:symplectic|cells] -- dp chosen for about 10k, 40k, 160k particles (2-D) and
+# 50k, 200k, 1M (3-D), fluid + boundary; the dam breaks use Verlet unless the spec says
+# symplectic (the multi-phase cases are symplectic in their files); "cells" runs the case
+# with numerics.neighbour_search: cells (no Verlet lists: the memory without them)
 sym=("dam_break_2d_bench:0.00222:200:symplectic" "dam_break_3d_bench:0.0165:50:symplectic"
      "multiphase_2d_bench:0.00235:200" "multiphase_3d_bench:0.0172:50")
 runs=(
   "dam_break_2d_bench:0.0047:400" "dam_break_2d_bench:0.00222:400" "dam_break_2d_bench:0.0011:200"
   "dam_break_3d_bench:0.0165:100" "dam_break_3d_bench:0.0093:60" "dam_break_3d_bench:0.005:20"
   "${sym[@]}" "usgs_gate_release_3d:0.1:200"
+  "dam_break_3d_bench:0.0165:100:cells" "dam_break_3d_bench:0.005:20:cells" "multiphase_3d_bench:0.0172:50:cells"
 )
 if [ "${QUICK:-0}" = 1 ]; then
-  runs=("dam_break_2d_bench:0.0047:400" "dam_break_2d_bench:0.00222:400" "dam_break_3d_bench:0.0165:100" "${sym[@]}")
+  runs=("dam_break_2d_bench:0.0047:400" "dam_break_2d_bench:0.00222:400" "dam_break_3d_bench:0.0165:100" "${sym[@]}"
+        "dam_break_3d_bench:0.0165:100:cells")
 fi
 log=$(mktemp)
 for r in $(seq "$repeats"); do
   for spec in "${runs[@]}"; do
     IFS=: read -r name dp steps scheme <<<"$spec"
     case_file="bench/cases/$name.yaml" extra=()
-    [ -n "$scheme" ] && extra=(--set numerics.integrator="$scheme")
+    if [ "$scheme" = cells ]; then
+      extra=(--set numerics.neighbour_search=cells)
+    elif [ -n "$scheme" ]; then
+      extra=(--set numerics.integrator="$scheme")
+    fi
     if [ "$name" = usgs_gate_release_3d ]; then  # the flume case itself, in 3-D
       case_file=cases/usgs_gate_release.yaml extra=(--set dimension=3)
     fi
@@ -50,6 +57,7 @@ for line in open(sys.argv[1]):
     f = dict(re.findall(r'(\w[\w-]*)=\s*([0-9.e+-]+)', line))
     scheme, name = line.split()[:2]
     name += ' (symplectic)' if scheme == 'scheme=symplectic' or name.startswith('multiphase') else ''
+    name += ' (cells)' if scheme == 'scheme=cells' else ''
     key = (name, f['dp'], f['threads'])
     rate = float(re.search(r'([0-9.]+) Mparticle-steps/s', line).group(1))
     peak = float(re.search(r'peak=\s*([0-9.]+) MiB', line).group(1))
