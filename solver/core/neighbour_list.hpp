@@ -1,10 +1,11 @@
 // The neighbours of each particle, found in one of two ways (NeighbourSearch):
 //  - lists: Verlet lists, for every particle the particles within support + skin, found
-//    through the cell grid when the list is built (about 350 B a particle in 3-D);
+//    through the cell grid when the list is built (4 B an entry: about 500 B a moving
+//    particle in 3-D at coefh 1);
 //  - cells: no lists; each visit walks the 3^D cells (support + skin wide) the particle
 //    was in at the build, over the particles sorted then, and tests the distance now of
-//    those the build marked in a bit mask (one bit per particle of the walk: about 70 B
-//    a particle in 3-D, against the lists' 350).
+//    those the build marked in a bit mask (one bit per particle of the walk: about 220 B
+//    a moving particle in 3-D), with each cell's walk kept as a few index ranges.
 // Both stay valid while no particle has moved half the skin since the build (no pair can
 // then have come from beyond support + skin to within the support), and both visit the
 // same neighbours in the same order (the lists are the cell walk at the build, filtered
@@ -44,8 +45,6 @@ class NeighbourList {
 
   // Builds the lists for positions x, sorted by the grid's last sort_order. Pairs of two
   // particles for which wall(i) is true are left out (two fixed walls exchange nothing).
-  // With cells, keeps a reference to the grid, which must not be sorted again before the
-  // next build.
   template <class Wall>
   void build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall);
 
@@ -159,7 +158,6 @@ class NeighbourList {
   Real skin_;
   bool periodic_;
   bool cells_;                                   // NeighbourSearch::Cells
-  const CellGrid<D>* grid_ = nullptr;            // cells: the grid of the last build
   std::vector<std::uint32_t> mask_begin_;        // cells: size n + 1, each particle's first word in masks_
   std::vector<std::uint64_t> masks_;             // cells: one bit per candidate of each particle's walk
   std::vector<std::uint32_t> cell_slot_;         // cells: each particle's cell, among the occupied ones

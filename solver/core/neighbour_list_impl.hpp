@@ -31,7 +31,6 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
   x_ref_ = x;
   ++builds_;
   if (cells_) {  // no lists: a bit for each particle of the walk that a list would hold
-    grid_ = &grid;
     // the occupied cells (the particles are sorted by cell) and the walk of each, its
     // ranges merged where one ends where the next begins (the same particles in the same
     // order), empty ones dropped

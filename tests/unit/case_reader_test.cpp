@@ -85,6 +85,11 @@ TEST(CaseReader, OverridesFromTheCommandLine) {
   EXPECT_DOUBLE_EQ(c.geometry[1].velocity[0], 1.0);
   expect_error(kValid, R"(numerics\.cfl \(set on the command line\): must be > 0)", {"numerics.cfl=-1"});
   expect_error(kValid, R"(--set dp: expected key=value)", {"dp"});
+  EXPECT_EQ(read_case_text(kValid, "tiny.yaml", {"numerics.neighbour_search=cells"}).numerics.neighbour_search,
+            NeighbourSearch::Cells);
+  EXPECT_EQ(read_case_text(kValid, "tiny.yaml").numerics.neighbour_search, NeighbourSearch::Lists);
+  expect_error(kValid, R"(numerics\.neighbour_search.*unknown choice 'verlet' \(expected one of: )",
+               {"numerics.neighbour_search=verlet"});
   expect_error(kValid, R"(geometry is a list: use an index)", {"geometry.x.kind=fluid"});
 }
 
