@@ -7,14 +7,12 @@ namespace df {
 namespace {
 
 template <class T>
-std::size_t compact_field(std::vector<T>& field, const std::vector<std::uint8_t>& keep) {
+void compact_field(std::vector<T>& field, const std::vector<std::uint8_t>& keep) {
   std::size_t w = 0;
   for (std::size_t r = 0; r < field.size(); ++r) {
     if (keep[r]) field[w++] = field[r];
   }
-  const std::size_t removed = field.size() - w;
   field.resize(w);
-  return removed;
 }
 
 }  // namespace
@@ -31,7 +29,9 @@ void Particles<D>::permute_field(std::vector<T>& field, const std::vector<std::u
 
 template <int D>
 void Particles<D>::permute(const std::vector<std::uint32_t>& order, bool all_derived) {
-  visit_state([&](const char*, auto& field) { permute_field(field, order); });
+  visit_state([&](const char*, auto& field) {
+    if (field.size() == order.size()) permute_field(field, order);  // a field the run keeps
+  });
   if (all_derived)
     visit_derived([&](const char*, auto& field) {
       if (field.size() == order.size()) permute_field(field, order);
@@ -42,10 +42,12 @@ void Particles<D>::permute(const std::vector<std::uint32_t>& order, bool all_der
 
 template <int D>
 std::size_t Particles<D>::compact(const std::vector<std::uint8_t>& keep) {
-  std::size_t removed = 0;
-  visit_state([&](const char*, auto& field) { removed = compact_field(field, keep); });
+  const std::size_t before = size();
+  visit_state([&](const char*, auto& field) {
+    if (field.size() == before) compact_field(field, keep);  // a field the run keeps
+  });
   resize_derived();
-  return removed;
+  return before - size();
 }
 
 template struct Particles<2>;

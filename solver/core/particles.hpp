@@ -10,17 +10,23 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
 namespace df {
 
-// Derived fields that only some runs use (setup/initial_state.hpp's optional_fields()
-// says which a case needs; all by default); resize_derived() leaves the others empty.
+// Fields that only some runs use (setup/initial_state.hpp's optional_fields() says which a
+// case needs; all by default). resize_derived() leaves the derived ones a run does not
+// use empty, drop_unused_state() the state ones (which checkpoints then hold empty).
 struct OptionalFields {
   bool tau = true;      // the stress-tensor viscous operator
   bool x_start = true;  // the symplectic scheme
   bool v_wall = true;   // no-slip viscous walls
+  // state
+  bool release_time = true;  // timed gates
+  bool at_rest = true;       // the phase change's clocks
+  bool pore = true;          // an evolving pore pressure: sigma_eff, solid_frac, coarse
 };
 
 template <int D>
@@ -37,11 +43,12 @@ struct Particles {
   std::vector<Vec<D>> disp;  // displacement since the start, unwrapped across periodic sides
   std::vector<std::uint8_t> material;
   std::vector<Phase> phase;
+  // (the five below are empty in runs that do not use them: OptionalFields)
   std::vector<Real> at_rest;       // time a mobile bed particle has been at rest, unyielded; a static one overloaded (criterion: stress)
   std::vector<Real> release_time;  // a gate particle is removed at this time (else infinity)
-  std::vector<Real> sigma_eff;     // effective pressure sigma' (evolving pore pressure; else 0)
-  std::vector<Real> solid_frac;    // solid volume fraction m (evolving pore pressure; else 0)
-  std::vector<Real> coarse;        // coarse-grain fraction chi (pore pressure with segregation; else 0)
+  std::vector<Real> sigma_eff;     // effective pressure sigma' (evolving pore pressure)
+  std::vector<Real> solid_frac;    // solid volume fraction m (evolving pore pressure)
+  std::vector<Real> coarse;        // coarse-grain fraction chi (evolving pore pressure; 0 without segregation)
 
   // ---- derived every step -------------------------------------------------------
   std::vector<Real> p;                // pressure, Tait EOS (1.4)
@@ -127,7 +134,27 @@ struct Particles {
     if (!optional.v_wall) std::vector<Vec<D>>().swap(v_wall);
   }
 
-  // new[k] = old[order[k]] for every state field and the pressure (derived, but
+  // Frees the state fields the run does not use (after the set-up, and after a restart
+  // that read them from an older checkpoint).
+  void drop_unused_state() {
+    if (!optional.release_time) std::vector<Real>().swap(release_time);
+    if (!optional.at_rest) std::vector<Real>().swap(at_rest);
+    if (!optional.pore) {
+      std::vector<Real>().swap(sigma_eff);
+      std::vector<Real>().swap(solid_frac);
+      std::vector<Real>().swap(coarse);
+    }
+  }
+
+  // False for a state field the run does not keep (drop_unused_state).
+  bool keeps_state(std::string_view name) const {
+    if (name == "release_time") return optional.release_time;
+    if (name == "at_rest") return optional.at_rest;
+    if (name == "sigma_eff" || name == "solid_frac" || name == "coarse") return optional.pore;
+    return true;
+  }
+
+  // new[k] = old[order[k]] for every state field (those the run keeps) and the pressure (derived, but
   // computed once per step after the update); with `all_derived`, for every field.
   void permute(const std::vector<std::uint32_t>& order, bool all_derived = false);
 

@@ -150,7 +150,11 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
     }
   }
   st.particles.optional = optional_fields(cfg);
+  st.particles.optional.release_time =
+      std::any_of(st.particles.release_time.begin(), st.particles.release_time.end(),
+                  [](Real t) { return t < std::numeric_limits<Real>::infinity(); });  // some gate
   st.particles.resize_derived();
+  st.particles.drop_unused_state();
   perturb(st.particles, cfg.perturbation, dp);
 
   // Domain: as given, or the particles' bounding box grown on every side.
@@ -193,6 +197,11 @@ OptionalFields optional_fields(const CaseConfig& cfg) {
   f.tau = viscoplastic && cfg.numerics.viscous_operator == ViscousOperator::StressTensor;
   f.x_start = cfg.numerics.integrator == Integrator::Symplectic;
   f.v_wall = (viscoplastic || cfg.numerics.viscosity == ViscosityModel::Laminar) && cfg.walls.slip != WallSlip::Coulomb;
+  f.at_rest = cfg.phase_change.enabled && viscoplastic;  // Simulation::change_phase works only then
+  f.pore = std::any_of(cfg.materials.begin(), cfg.materials.end(),
+                       [](const MaterialConfig& m) { return m.pore_pressure.has_value(); });
+  // release_time: kept where some particle has a gate's time (known once the seeds are
+  // made; an estimate counts it)
   return f;
 }
 

@@ -34,6 +34,8 @@ struct FieldBytes {
     if (!kept.tau) derived -= sizeof(Mat<D>);
     if (!kept.x_start) derived -= sizeof(Vec<D>);
     if (!kept.v_wall) derived -= sizeof(Vec<D>);
+    if (!kept.at_rest) state -= sizeof(Real);
+    if (!kept.pore) state -= 3 * sizeof(Real);
   }
 };
 

@@ -75,6 +75,12 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
       if (optional_array(name)) return field.assign(P.x.size(), T{0});  // an older checkpoint (x came first)
     throw std::runtime_error("the checkpoint has no array " + std::string(name));
   });
+  P.drop_unused_state();  // an older checkpoint holds every field
+  P.visit_state([&](const char* name, const auto& field) {
+    if (field.size() != (P.keeps_state(name) ? P.x.size() : 0))
+      throw std::runtime_error("the checkpoint's array " + std::string(name) + " has " + std::to_string(field.size()) +
+                               " entries for " + std::to_string(P.x.size()) + " particles");
+  });
   P.resize_derived();
   c.time = s.time;
   c.steps = s.steps;

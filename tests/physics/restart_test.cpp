@@ -81,6 +81,54 @@ TEST(Restart, BitwiseEquivalentWithTheCellWalk) {
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.neighbour_search=cells"}, 3000);
 }
 
+// A run keeps only the state fields it uses: a dam break no gate times, phase-change
+// clocks or pore pressure; the gate release its gates and pore pressure. A checkpoint of
+// the older layout, which held every field, restores into the same run, the unused
+// fields dropped; one whose kept field has the wrong length is refused.
+TEST(Restart, OnlyTheStateFieldsARunUses) {
+  Simulation<2> dam(test::load_case(test::source_path("cases/dam_break_2d.yaml"), {"dp=0.0146"}));
+  const Particles<2>& P = dam.particles();
+  EXPECT_TRUE(P.release_time.empty() && P.at_rest.empty() && P.sigma_eff.empty() && P.solid_frac.empty() &&
+              P.coarse.empty());
+  Simulation<2> gate(test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2"}));
+  const Particles<2>& G = gate.particles();
+  EXPECT_EQ(G.release_time.size(), G.size());
+  EXPECT_EQ(G.sigma_eff.size(), G.size());
+  EXPECT_EQ(G.coarse.size(), G.size());
+
+  for (int k = 0; k < 50; ++k) dam.step();
+  SolverState older = dam.save_state();
+  const std::size_t n = P.size();
+  for (auto& a : older.arrays)
+    if (a.name == "release_time" || a.name == "at_rest" || a.name == "sigma_eff") {
+      ASSERT_EQ(a.count, 0u) << a.name;
+      a.count = n;
+      a.bytes.assign(n * sizeof(Real), 0);
+    }
+  Simulation<2> resumed(test::load_case(test::source_path("cases/dam_break_2d.yaml"), {"dp=0.0146"}));
+  resumed.restore_state(older);
+  EXPECT_TRUE(resumed.particles().release_time.empty() && resumed.particles().sigma_eff.empty());
+  for (int k = 0; k < 50; ++k) {
+    dam.step();
+    resumed.step();
+  }
+  expect_same_state(dam.save_state(), resumed.save_state());
+
+  SolverState broken = gate.save_state();
+  for (auto& a : broken.arrays)
+    if (a.name == "sigma_eff") {
+      a.count = 3;
+      a.bytes.resize(3 * sizeof(Real));
+    }
+  Simulation<2> refused(test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2"}));
+  try {
+    refused.restore_state(broken);
+    ADD_FAILURE() << "a sigma_eff of 3 entries was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("array sigma_eff has 3 entries for"), std::string::npos) << e.what();
+  }
+}
+
 class DamagedCheckpoint : public ::testing::Test {
  protected:
   void SetUp() override {
