@@ -1,5 +1,6 @@
 // Neighbour search against brute force over all pairs, with and without periodic axes.
 #include "core/cell_grid.hpp"
+#include "unit/random_particles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,14 +22,7 @@ void compare_with_brute_force(std::array<bool, D> periodic, std::uint32_t seed) 
   const double support = 0.11;
   CellGrid<D> grid(dom, support);
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec<D>> x(D == 2 ? 1500 : 3000);
-  for (auto& p : x)
-    for (int a = 0; a < D; ++a) p[a] = dom.lo[a] + u(rng) * (dom.hi[a] - dom.lo[a]);
-  std::vector<std::uint32_t> order;
-  grid.sort_order(x, order);
-  std::vector<Vec<D>> xs(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) xs[k] = x[order[k]];
+  const std::vector<Vec<D>> xs = test::sorted_random_positions(grid, D == 2 ? 1500 : 3000, rng);
 
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < xs.size(); ++i) {

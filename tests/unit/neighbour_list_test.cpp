@@ -4,6 +4,7 @@
 // left out, periodic axes wrap.
 #include "core/cell_grid.hpp"
 #include "core/neighbour_list_impl.hpp"
+#include "unit/random_particles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,13 +34,7 @@ void compare_searches(std::array<bool, D> periodic, std::uint32_t seed) {
   CellGrid<D> grid(dom, support + skin);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<Real> u(0.0, 1.0);
-  std::vector<Vec<D>> x(D == 2 ? 2000 : 4000);
-  for (auto& p : x)
-    for (int a = 0; a < D; ++a) p[a] = dom.lo[a] + u(rng) * (dom.hi[a] - dom.lo[a]);
-  std::vector<std::uint32_t> order;
-  grid.sort_order(x, order);
-  std::vector<Vec<D>> xs(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) xs[k] = x[order[k]];
+  const std::vector<Vec<D>> xs = test::sorted_random_positions(grid, D == 2 ? 2000 : 4000, rng);
   // walls: everything below z = 0.3 (a thick wall: its deep part has only walls around)
   std::vector<std::uint8_t> wall(xs.size());
   for (std::size_t i = 0; i < xs.size(); ++i) wall[i] = xs[i][D - 1] < 0.3;
