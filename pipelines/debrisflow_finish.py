@@ -171,8 +171,8 @@ def summary(out, run_dir, gauge_data):
         a.legend(fontsize=7, ncol=2)
     b.set_xlabel("t (s)")
     b.set_ylabel("basal stress (kPa)")
-    b.set_title("basal normal stress and pore pressure at the gauges\n(model: the bed particles under the flow, "
-                "running mean over %g s)" % SMOOTH)
+    b.set_title("basal normal stress and pore pressure at the gauges\n(model: the flow's weight over the gauge\nand "
+                "its pore pressure at the bed, running mean over %g s)" % SMOOTH, fontsize=10)
     b.set_xlim(t[0], t[-1])
     b.grid(alpha=0.3)
     if gauges:
