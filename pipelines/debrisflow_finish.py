@@ -6,7 +6,10 @@ ParaView's Python once the last step is done):
     the basal normal stress at each gauge (with the measured series where the case names
     them, insitu.gauge_data) and the erosion-depth profile at the end.
 Nothing here raises: each part that fails says so in a line of <insitu>/finish.txt (the
-adaptor repeats those lines in the run's log) and the run's results stay as they are."""
+adaptor repeats those lines in the run's log) and the run's results stay as they are.
+By hand, to redraw a finished run's summary (any Python with matplotlib):
+  DEBRISFLOW_INSITU_DIR=RUN/insitu DEBRISFLOW_RUN_DIR=RUN DEBRISFLOW_MOVIE=0 \
+  DEBRISFLOW_GAUGE_DATA=tests/data/usgs_flume_SGM_rough_x{x}m.csv python3 pipelines/debrisflow_finish.py"""
 import csv
 import math
 import os
@@ -201,3 +204,7 @@ def summary(out, run_dir, gauge_data):
     fig.savefig(target, dpi=90)
     plt.close(fig)
     return "summary figure: %s" % target
+
+
+if __name__ == "__main__":
+    main()
