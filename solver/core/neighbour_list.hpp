@@ -74,16 +74,20 @@ class NeighbourList {
     const Vec<D> xi = x[i];
     const std::uint32_t* list = blocks_[i >> kBlockBits].data();
     const std::uint32_t end = offset_[i];
-    for (std::uint32_t k = begin(i); k < end; ++k) {
-      const std::uint32_t j = list[k];
-      Vec<D> r = xi - x[j];
-      if (periodic_) r = nearest_image(r);
-      const Real r2 = r.squaredNorm();
-      if (r2 < support2_) fn(static_cast<std::size_t>(j), r, r2);
-    }
+    for (std::uint32_t k = begin(i); k < end; ++k) visit_if_near(xi, list[k], x, fn);
   }
 
  private:
+  // fn(j, r_ij, r2) if j is within the support of xi now (nearest image): the one test
+  // both searches apply to their candidates
+  template <class Fn>
+  void visit_if_near(const Vec<D>& xi, std::uint32_t j, const std::vector<Vec<D>>& x, Fn& fn) const {
+    Vec<D> r = xi - x[j];
+    if (periodic_) r = nearest_image(r);
+    const Real r2 = r.squaredNorm();
+    if (r2 < support2_) fn(static_cast<std::size_t>(j), r, r2);
+  }
+
   // cells: fn(j) for every candidate j whose bit is set in i's mask, in the walk's order
   // (the 3^D cells of i's cell at the build, particles by index); stops once fn returns
   // true. A candidate is a bit: the q-th particle of the walk is bit q of i's mask.
@@ -118,10 +122,7 @@ class NeighbourList {
   void walk_cells(std::size_t i, const std::vector<Vec<D>>& x, Fn& fn) const {
     const Vec<D> xi = x[i];
     for_each_marked(i, [&](std::uint32_t j) {
-      Vec<D> r = xi - x[j];
-      if (periodic_) r = nearest_image(r);
-      const Real r2 = r.squaredNorm();
-      if (r2 < support2_) fn(static_cast<std::size_t>(j), r, r2);
+      visit_if_near(xi, j, x, fn);
       return false;
     });
   }

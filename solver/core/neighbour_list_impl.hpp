@@ -68,11 +68,11 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     for (std::size_t i = 0; i < n; ++i) words[i + 1] += words[i];  // now where each begins
     masks_.assign(mask_begin_[n], 0);
     masks_.shrink_to_fit();
+    const Real reach2 = grid.support() * grid.support();
     for_each_particle(n, [&](std::size_t i) {
       if (mask_begin_[i + 1] == mask_begin_[i]) return;
       std::uint64_t* mask = masks_.data() + mask_begin_[i];
       const bool wall_i = wall(i);
-      const Real reach2 = grid.support() * grid.support();
       std::uint32_t q = 0;
       grid.for_each_neighbour_range(grid.cell_of(x[i]), [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
         // the grid's own test (CellGrid::visit_range), so the marked are the list's entries

@@ -137,16 +137,13 @@ struct Particles {
   // Frees the state fields the run does not use (after the set-up, and after a restart
   // that read them from an older checkpoint).
   void drop_unused_state() {
-    if (!optional.release_time) std::vector<Real>().swap(release_time);
-    if (!optional.at_rest) std::vector<Real>().swap(at_rest);
-    if (!optional.pore) {
-      std::vector<Real>().swap(sigma_eff);
-      std::vector<Real>().swap(solid_frac);
-      std::vector<Real>().swap(coarse);
-    }
+    visit_state([&](const char* name, auto& field) {
+      if (!keeps_state(name)) std::decay_t<decltype(field)>().swap(field);
+    });
   }
 
-  // False for a state field the run does not keep (drop_unused_state).
+  // False for a state field the run does not keep (the one place that says which field
+  // each OptionalFields flag covers).
   bool keeps_state(std::string_view name) const {
     if (name == "release_time") return optional.release_time;
     if (name == "at_rest") return optional.at_rest;

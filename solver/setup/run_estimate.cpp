@@ -20,22 +20,24 @@ constexpr double element_bytes(const Field&) {
 }
 
 // Bytes per particle of the particle arrays, from the field types themselves; the
-// optional derived fields (Particles::Optional) where the case needs them.
+// optional fields (OptionalFields) where the case needs them (gate times always: which
+// particles have one is known only once the seeds are made).
 template <int D>
 struct FieldBytes {
   double state = 0, derived = 0;
   bool tau = false;  // the stress tensor is kept
   explicit FieldBytes(const CaseConfig& cfg) {
     Particles<D> p;
-    p.visit_state([&](const char*, const auto& f) { state += element_bytes(f); });
+    p.optional = optional_fields(cfg);
+    p.visit_state([&](const char* name, const auto& f) {
+      if (p.keeps_state(name)) state += element_bytes(f);
+    });
     p.visit_derived([&](const char*, const auto& f) { derived += element_bytes(f); });
-    const OptionalFields kept = optional_fields(cfg);
+    const OptionalFields& kept = p.optional;
     tau = kept.tau;
     if (!kept.tau) derived -= sizeof(Mat<D>);
     if (!kept.x_start) derived -= sizeof(Vec<D>);
     if (!kept.v_wall) derived -= sizeof(Vec<D>);
-    if (!kept.at_rest) state -= sizeof(Real);
-    if (!kept.pore) state -= 3 * sizeof(Real);
   }
 };
 
