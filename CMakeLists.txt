@@ -40,6 +40,9 @@ endif()
 if(DEBRISFLOW_NATIVE)
   add_compile_options(-march=native)
 endif()
+# sqrt is exact either way; without errno to set, the compiler may vectorise it (the
+# pair loops' kernel factors, core/neighbour_batch.hpp)
+add_compile_options(-fno-math-errno)
 
 add_subdirectory(solver)
 add_subdirectory(adaptors)

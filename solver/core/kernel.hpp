@@ -5,7 +5,9 @@
 
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
 namespace df {
@@ -33,12 +35,21 @@ class WendlandC2 {
     return norm_ * t2 * t2 * (2.0 * q + 1.0);
   }
 
-  // F such that grad_i W_ij = F * (x_i - x_j). Zero beyond the support.
+  // F such that grad_i W_ij = F * (x_i - x_j). Zero beyond the support (-0.0: the sign
+  // of a zero is the one thing the branch-free form leaves to chance).
   Real gradient_factor(Real r) const {
-    const Real q = r * inv_h_;
-    if (q >= 2.0) return 0.0;
-    const Real t = 1.0 - 0.5 * q;
+    const Real t = std::max(1.0 - 0.5 * (r * inv_h_), 0.0);
     return grad_factor_ * t * t * t;
+  }
+
+  // F[k] = gradient_factor(sqrt(r2[k])) for k < n, in a loop the compiler vectorises
+  // (the same arithmetic, so the same values)
+  void gradient_factors(const Real* __restrict r2, Real* __restrict F, std::size_t n) const {
+    const Real inv_h = inv_h_, factor = grad_factor_;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Real t = std::max(1.0 - 0.5 * (std::sqrt(r2[k]) * inv_h), 0.0);
+      F[k] = factor * t * t * t;
+    }
   }
 
  private:

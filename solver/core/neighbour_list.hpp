@@ -15,6 +15,7 @@
 
 #include "core/cell_grid.hpp"
 #include "core/domain.hpp"
+#include "core/neighbour_batch.hpp"
 #include "core/types.hpp"
 
 #include <algorithm>
@@ -77,7 +78,38 @@ class NeighbourList {
     for (std::uint32_t k = begin(i); k < end; ++k) visit_if_near(xi, list[k], x, fn);
   }
 
+  // the same neighbours, in the same order, gathered into b (for a pair loop in batches)
+  void gather(std::size_t i, const std::vector<Vec<D>>& x, NeighbourBatch<D>& b) const {
+    const Vec<D> xi = x[i];
+    const auto offer = [&](std::uint32_t j) {
+      Vec<D> r = xi - x[j];
+      if (periodic_) r = nearest_image(r);
+      const Real r2 = r.squaredNorm();
+      b.offer(j, r, r2, r2 < support2_);
+    };
+    if (cells_) {
+      b.start(walk_length(i));
+      for_each_marked(i, [&](std::uint32_t j) {
+        offer(j);
+        return false;
+      });
+      return;
+    }
+    const std::uint32_t* list = blocks_[i >> kBlockBits].data();
+    const std::uint32_t end = offset_[i], first = begin(i);
+    b.start(end - first);
+    for (std::uint32_t k = first; k < end; ++k) offer(list[k]);
+  }
+
  private:
+  std::size_t walk_length(std::size_t i) const {
+    std::size_t length = 0;
+    const std::uint32_t slot = cell_slot_[i];
+    for (std::uint32_t k = range_begin_[slot], kend = range_begin_[slot + 1]; k < kend; ++k)
+      length += ranges_[k].second - ranges_[k].first;
+    return length;
+  }
+
   // fn(j, r_ij, r2) if j is within the support of xi now (nearest image): the one test
   // both searches apply to their candidates
   template <class Fn>

@@ -12,6 +12,7 @@
 #include "core/particles.hpp"
 #include "physics/basal_friction.hpp"
 #include "physics/flow_columns.hpp"
+#include "physics/force_pairs.hpp"
 #include "physics/material.hpp"
 #include "physics/pair_terms.hpp"
 
@@ -117,58 +118,86 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           const Real delta_h_c0 = delta_h * c_i;
           const Real rho0_c2 = mi.eos.rho0() / (c_i * c_i);
 
+          static thread_local NeighbourBatch<D> batch;
+          static thread_local ForcePairs<D> pairs;
+          nlist.gather(i, P.x, batch);
+          batch.gradient_factors(kernel);
+          ForcePairInputs<D> in;
+          in.vi = vi;
+          in.rho_i = rho_i;
+          in.inv_rho_i = inv_rho_i;
+          in.p_i = p_i;
+          in.mu_i = mu_i;
+          in.h = h;
+          in.eta2 = eta2;
+          in.eta2_visc = eta2_visc;
+          in.delta_h_c0 = diffuses ? delta_h_c0 : 0.0;
+          in.fourtakas = diff == DiffusionModel::Fourtakas;
+          in.rho0_c2 = rho0_c2;
+          in.g_hydro = g_hydro;
+          if constexpr (artificial)
+            if (one_sound_speed && mobile_i) in.minus_alpha_c = -num.alpha * c_i;
+          in.morris = morris && mobile_i;
+          in.laminar = laminar && one_viscosity && mobile_i;
+          in.nu = mi.nu;
+          in.wall_velocity = !friction.on && !P.v_wall.empty();
+          force_pairs(P, batch, in, pairs);
+
           Real drho = 0;
           Vec<D> acc = Vec<D>::Zero();
           BasalFriction::Wall<D> wall;  // the walls around i, for the basal friction
           BasalFriction::Wall<D> bed;   // the static bed around i, the same
           Real signal = 0;
-          nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
+          for (std::size_t k = 0; k < batch.n; ++k) {
+            const std::size_t j = batch.j[k];
             const Phase ph_j = P.phase[j];
             const bool mobile_j = moves(ph_j);
-            if (!mobile_i && !mobile_j) return;  // two walls: nothing happens
-            const Real F = kernel.gradient_factor(std::sqrt(r2));
-            const Vec<D> grad = F * r;
-            const Vec<D> v = vi - P.v[j];
-            const Real rho_j = P.rho[j];
-            const Real m_j = P.mass[j];
-            const Real inv_rho_j = P.inv_rho[j];
-            const Real V_j = m_j * inv_rho_j;
+            if (!mobile_i && !mobile_j) continue;  // two walls: nothing happens
+            drho += pairs.continuity[k];           // (1.1)
+            if (diffuses && ph_j != Phase::Boundary && P.material[j] == mat_i) drho += pairs.diffusion[k];
+            if (!mobile_i) continue;
 
-            drho += terms::continuity<D>(rho_i, V_j, v, grad);  // (1.1)
-            if (diffuses && ph_j != Phase::Boundary && P.material[j] == mat_i) {
-              Real drho_ji = rho_j - rho_i;
-              if (diff == DiffusionModel::Fourtakas) drho_ji -= rho0_c2 * g_hydro.dot(-r);  // minus rho^H_ji
-              drho += terms::diffusion(delta_h_c0, drho_ji, F, r2, eta2, V_j);
+            Vec<D> grad, v, v_visc;
+            for (int a = 0; a < D; ++a) {
+              grad[a] = pairs.grad[a][k];
+              v[a] = pairs.v[a][k];
+              v_visc[a] = pairs.visc_v[a][k];
             }
-            if (!mobile_i) return;
-
-            const Real mu = terms::mu_ij<D>(h, v, r, r2, eta2);
+            const Real mu = pairs.mu[k];
             signal = std::max(signal, std::abs(mu));
-            acc += terms::pressure<D>(m_j, p_i, P.p[j], inv_rho_i, inv_rho_j, grad);  // (1.2), pressure
+            acc += pairs.pressure[k] * grad;  // (1.2), pressure
+            const Real m_j = pairs.mass[k];
+            const Real inv_rho_j = pairs.inv_rho[k];
             const bool coulomb_wall = friction.on && !mobile_j;
             if (coulomb_wall) {  // a free-slip wall or bed: its shear is the friction, below
-              (ph_j == Phase::Boundary ? wall : bed).add(V_j, grad, p_i, P.p[j]);
+              (ph_j == Phase::Boundary ? wall : bed).add(m_j * inv_rho_j, grad, p_i, pairs.p[k]);
             } else if constexpr (morris) {
               // (1.2), viscous term; a wall (boundary or static bed) mirrors mu_eff and shows
               // its no-slip velocity
-              const Real mu_sum = mobile_j ? mu_i + P.mu_eff[j] : 2.0 * mu_i;
-              const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P.v_wall[j]);
-              acc += terms::morris_viscosity<D>(m_j, mu_sum, inv_rho_i, inv_rho_j, F, r2, eta2_visc, v_visc);
+              acc += pairs.viscous[k] * v_visc;
             } else if constexpr (tensor) {
               // (1.2) as the paper writes it; a wall mirrors the stress of the particle facing it
               const Mat<D> tau_sum = mobile_j ? Mat<D>(tau_i + P.tau[j]) : Mat<D>(2.0 * tau_i);
               acc += terms::stress<D>(m_j, tau_sum, inv_rho_i, inv_rho_j, grad);
             } else if constexpr (laminar) {
-              const Real nu = one_viscosity ? mi.nu : 0.5 * (mi.nu + materials[P.material[j]].nu);
-              const Vec<D> v_visc = mobile_j ? v : Vec<D>(vi - P.v_wall[j]);
-              acc += terms::laminar_viscosity<D>(m_j, nu, rho_i, rho_j, F, r2, eta2_visc, v_visc);
+              if (one_viscosity) {
+                acc += pairs.viscous[k] * v_visc;
+              } else {
+                const Real nu = 0.5 * (mi.nu + materials[P.material[j]].nu);
+                acc += terms::laminar_viscosity<D>(m_j, nu, rho_i, pairs.rho[k], batch.F[k], batch.r2[k], eta2_visc,
+                                                   v_visc);
+              }
             }
             if constexpr (artificial) {
-              if (coulomb_wall) return;  // free slip: no drag but the friction
-              const Real c_bar = one_sound_speed ? c_i : 0.5 * (c_i + materials[P.material[j]].eos.c0());
-              acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + rho_j), mu, grad);
+              if (coulomb_wall) continue;  // free slip: no drag but the friction
+              if (one_sound_speed) {
+                acc += pairs.artificial[k] * grad;
+              } else {
+                const Real c_bar = 0.5 * (c_i + materials[P.material[j]].eos.c0());
+                acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + pairs.rho[k]), mu, grad);
+              }
             }
-          });
+          }
           if (friction.on && mobile_i && (wall.weight > 0 || bed.weight > 0)) {  // next to a wall or bed
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
             const Real speed2 =

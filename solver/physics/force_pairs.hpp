@@ -1,0 +1,170 @@
+// The force pass's pair arithmetic that every pair needs, done for a particle's whole
+// batch of neighbours (core/neighbour_batch.hpp) in loops over arrays that the compiler
+// vectorises: the kernel gradient, the relative velocity, the continuity term (1.1), the
+// pair's viscous signal mu_ij, its density-diffusion term, the pressure factor of (1.2),
+// Monaghan's and the physical viscous factors. Each is the very expression of
+// physics/pair_terms.hpp, operation for operation (a dot product summed left to right,
+// as Eigen sums it), so the values are those of a pair loop that computes one pair at a
+// time; the force pass then takes them in order, with its branches.
+#pragma once
+
+#include "core/neighbour_batch.hpp"
+#include "core/particles.hpp"
+#include "core/types.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace df {
+
+template <int D>
+struct ForcePairs {
+  // gathered from the neighbours, in the batch's order
+  std::vector<Real> v[D];     // v_i - v_j
+  std::vector<Real> rho, inv_rho, mass, p;
+  std::vector<Real> visc_v[D];  // the velocity difference the viscous term takes (a wall's no-slip one)
+  std::vector<Real> mu_sum;     // mu_i + mu_j (a wall mirrors mu_i)
+  // computed
+  std::vector<Real> grad[D];    // grad_i W_ij = F r
+  std::vector<Real> continuity, mu, diffusion, pressure, artificial, viscous;
+
+  void reserve(std::size_t m) {
+    if (rho.size() >= m) return;
+    for (int a = 0; a < D; ++a) {
+      v[a].resize(m);
+      visc_v[a].resize(m);
+      grad[a].resize(m);
+    }
+    for (auto* f : {&rho, &inv_rho, &mass, &p, &mu_sum, &continuity, &mu, &diffusion, &pressure, &artificial, &viscous})
+      f->resize(m);
+  }
+};
+
+// What the pair arithmetic takes of particle i and of the case.
+template <int D>
+struct ForcePairInputs {
+  Vec<D> vi;
+  Real rho_i, inv_rho_i, p_i, mu_i;
+  Real h, eta2, eta2_visc;
+  Real delta_h_c0;              // 0: no diffusion computed
+  bool fourtakas;
+  Real rho0_c2;                 // rho_0 / c0^2 of i's material
+  Vec<D> g_hydro;
+  Real minus_alpha_c = 0;       // -alpha c_bar (one sound speed), 0: no artificial term computed
+  bool morris = false;          // mu_sum and the Morris factor
+  bool laminar = false;         // the laminar factor with one viscosity nu
+  Real nu = 0;
+  bool wall_velocity = false;   // walls show P.v_wall in the viscous term
+};
+
+namespace detail {
+// The terms every pair needs, for n pairs; the arrays are parameters so that the
+// compiler takes their __restrict (it does not for local pointers) and vectorises.
+template <bool three>
+inline void common_pair_terms(std::size_t n, const Real* __restrict F, const Real* __restrict rx,
+                              const Real* __restrict ry, const Real* __restrict rz, const Real* __restrict vx,
+                              const Real* __restrict vy, const Real* __restrict vz, const Real* __restrict m,
+                              const Real* __restrict irho, const Real* __restrict p, const Real* __restrict r2,
+                              Real* __restrict gx, Real* __restrict gy, Real* __restrict gz, Real* __restrict continuity,
+                              Real* __restrict mu, Real* __restrict pressure, Real rho_i, Real inv_rho_i, Real p_i,
+                              Real h, Real eta2) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const Real g0 = F[k] * rx[k], g1 = F[k] * ry[k];
+    Real v_g = vx[k] * g0 + vy[k] * g1, v_r = vx[k] * rx[k] + vy[k] * ry[k];  // left to right, as Eigen's dot
+    gx[k] = g0;
+    gy[k] = g1;
+    if constexpr (three) {
+      const Real g2 = F[k] * rz[k];
+      v_g += vz[k] * g2;
+      v_r += vz[k] * rz[k];
+      gz[k] = g2;
+    }
+    const Real V_j = m[k] * irho[k];
+    continuity[k] = rho_i * V_j * v_g;                         // terms::continuity
+    mu[k] = h * v_r / (r2[k] + eta2);                          // terms::mu_ij
+    pressure[k] = -m[k] * (p_i + p[k]) * inv_rho_i * irho[k];  // terms::pressure
+  }
+}
+}  // namespace detail
+
+template <int D>
+void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForcePairInputs<D>& in, ForcePairs<D>& out) {
+  const std::size_t n = b.n;
+  out.reserve(b.j.size());
+  const bool viscous = in.morris || in.laminar;
+  for (std::size_t k = 0; k < n; ++k) {  // the gather
+    const std::uint32_t j = b.j[k];
+    const Vec<D>& vj = P.v[j];
+    for (int a = 0; a < D; ++a) out.v[a][k] = in.vi[a] - vj[a];
+    out.rho[k] = P.rho[j];
+    out.inv_rho[k] = P.inv_rho[j];
+    out.mass[k] = P.mass[j];
+    out.p[k] = P.p[j];
+    if (viscous) {
+      const bool mobile_j = moves(P.phase[j]);
+      for (int a = 0; a < D; ++a)
+        out.visc_v[a][k] = mobile_j || !in.wall_velocity ? out.v[a][k] : in.vi[a] - P.v_wall[j][a];
+      if (in.morris) out.mu_sum[k] = mobile_j ? in.mu_i + P.mu_eff[j] : 2.0 * in.mu_i;
+    }
+  }
+  // raw pointers, so that the compiler sees the arrays do not overlap and vectorises
+  const Real* __restrict F = b.F.data();
+  const Real* __restrict r2 = b.r2.data();
+  const Real* __restrict m = out.mass.data();
+  const Real* __restrict irho = out.inv_rho.data();
+  const Real* __restrict rho = out.rho.data();
+  const Real* __restrict p = out.p.data();
+  // by component (the last is the second's in 2-D, never read there)
+  const Real* rx = b.r[0].data();
+  const Real* ry = b.r[1].data();
+  const Real* rz = b.r[D - 1].data();
+  if constexpr (D == 3)
+    detail::common_pair_terms<true>(n, F, rx, ry, rz, out.v[0].data(), out.v[1].data(), out.v[2].data(), m, irho, p, r2,
+                                    out.grad[0].data(), out.grad[1].data(), out.grad[2].data(), out.continuity.data(),
+                                    out.mu.data(), out.pressure.data(), in.rho_i, in.inv_rho_i, in.p_i, in.h, in.eta2);
+  else
+    detail::common_pair_terms<false>(n, F, rx, ry, ry, out.v[0].data(), out.v[1].data(), out.v[1].data(), m, irho, p,
+                                     r2, out.grad[0].data(), out.grad[1].data(), nullptr, out.continuity.data(),
+                                     out.mu.data(), out.pressure.data(), in.rho_i, in.inv_rho_i, in.p_i, in.h, in.eta2);
+  const Real* __restrict mu = out.mu.data();
+  const Real rho_i = in.rho_i, inv_rho_i = in.inv_rho_i, eta2 = in.eta2;
+  if (in.delta_h_c0 != 0) {
+    const Real dhc = in.delta_h_c0, rho0_c2 = in.rho0_c2;
+    Real gh[D];
+    for (int a = 0; a < D; ++a) gh[a] = in.fourtakas ? in.g_hydro[a] : 0.0;
+    Real* __restrict diffusion = out.diffusion.data();
+    for (std::size_t k = 0; k < n; ++k) {  // terms::diffusion, less Fourtakas' rho^H_ji
+      Real drho_ji = rho[k] - rho_i;
+      if (in.fourtakas) {
+        Real gr = gh[0] * -rx[k] + gh[1] * -ry[k];
+        if constexpr (D == 3) gr += gh[2] * -rz[k];
+        drho_ji -= rho0_c2 * gr;
+      }
+      diffusion[k] = 2.0 * dhc * drho_ji * (-F[k] * r2[k]) / (r2[k] + eta2) * (m[k] * irho[k]);
+    }
+  }
+  if (in.minus_alpha_c != 0) {
+    const Real mac = in.minus_alpha_c;
+    Real* __restrict artificial = out.artificial.data();
+    for (std::size_t k = 0; k < n; ++k) {
+      // terms::artificial_viscosity's factor, approaching pairs only (a receding pair's
+      // min(mu, 0) gives a zero factor)
+      const Real pi_ij = mac * std::min(mu[k], 0.0) / (0.5 * (rho_i + rho[k]));
+      artificial[k] = -m[k] * pi_ij;
+    }
+  }
+  if (in.morris || in.laminar) {
+    const Real e2 = in.eta2_visc, nu = in.nu;
+    const Real* __restrict mu_sum = out.mu_sum.data();
+    Real* __restrict viscous = out.viscous.data();
+    if (in.morris)
+      for (std::size_t k = 0; k < n; ++k)  // terms::morris_viscosity's factor
+        viscous[k] = m[k] * mu_sum[k] * inv_rho_i * irho[k] * F[k] * r2[k] / (r2[k] + e2);
+    else
+      for (std::size_t k = 0; k < n; ++k)  // terms::laminar_viscosity's factor
+        viscous[k] = m[k] * 4.0 * nu * F[k] * r2[k] / ((rho_i + rho[k]) * (r2[k] + e2));
+  }
+}
+
+}  // namespace df
