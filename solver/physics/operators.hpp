@@ -4,6 +4,7 @@
 
 #include "core/cell_grid.hpp"
 #include "core/kernel.hpp"
+#include "core/neighbour_batch.hpp"
 #include "core/particles.hpp"
 #include "physics/pair_terms.hpp"
 
@@ -31,15 +32,33 @@ VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, cons
   Real L[D][D] = {};
   int fluid_neighbours = 0;
   const Vec<D> vi = P.v[i];
-  grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
-    fluid_neighbours += P.phase[j] == Phase::Fluid;
-    const Vec<D> u_ji = u(j) - vi;
-    if ((u_ji.array() == 0).all()) return;
+  const auto add = [&](std::size_t j, const Vec<D>& u_ji, const Vec<D>& grad) {
     const Real V_j = P.mass[j] * P.inv_rho[j];
-    const Vec<D> grad = kernel.gradient_factor(std::sqrt(r2)) * r;
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) L[a][b] += (V_j * u_ji[a]) * grad[b];
-  });
+  };
+  if constexpr (requires(NeighbourBatch<D>& nb) { grid.gather(i, P.x, nb); }) {
+    // a NeighbourList: the neighbours in a batch, the kernel factors in one vectorised loop
+    static thread_local NeighbourBatch<D> batch;
+    grid.gather(i, P.x, batch);
+    batch.gradient_factors(kernel);
+    for (std::size_t k = 0; k < batch.n; ++k) {
+      const std::size_t j = batch.j[k];
+      fluid_neighbours += P.phase[j] == Phase::Fluid;
+      const Vec<D> u_ji = u(j) - vi;
+      if ((u_ji.array() == 0).all()) continue;
+      Vec<D> grad;
+      for (int a = 0; a < D; ++a) grad[a] = batch.F[k] * batch.r[a][k];
+      add(j, u_ji, grad);
+    }
+  } else {
+    grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
+      fluid_neighbours += P.phase[j] == Phase::Fluid;
+      const Vec<D> u_ji = u(j) - vi;
+      if ((u_ji.array() == 0).all()) return;
+      add(j, u_ji, Vec<D>(kernel.gradient_factor(std::sqrt(r2)) * r));
+    });
+  }
   VelocityGradient<D> out;
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b) out.L(a, b) = L[a][b];
