@@ -25,6 +25,8 @@ struct ForcePairs {
   std::vector<Real> rho, inv_rho, mass, p;
   std::vector<Real> visc_v[D];  // the velocity difference the viscous term takes (a wall's no-slip one)
   std::vector<Real> mu_sum;     // mu_i + mu_j (a wall mirrors mu_i)
+  std::vector<Phase> phase;     // phase_j
+  std::vector<std::uint8_t> same_material;  // material_j == material_i
   // computed
   std::vector<Real> grad[D];    // grad_i W_ij = F r
   std::vector<Real> continuity, mu, diffusion, pressure, artificial, viscous;
@@ -36,6 +38,8 @@ struct ForcePairs {
       visc_v[a].resize(m);
       grad[a].resize(m);
     }
+    phase.resize(m);
+    same_material.resize(m);
     for (auto* f : {&rho, &inv_rho, &mass, &p, &mu_sum, &continuity, &mu, &diffusion, &pressure, &artificial, &viscous})
       f->resize(m);
   }
@@ -45,6 +49,7 @@ struct ForcePairs {
 template <int D>
 struct ForcePairInputs {
   Vec<D> vi;
+  std::uint8_t material_i;
   Real rho_i, inv_rho_i, p_i, mu_i;
   Real h, eta2, eta2_visc;
   Real delta_h_c0;              // 0: no diffusion computed
@@ -92,7 +97,7 @@ template <int D>
 void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForcePairInputs<D>& in, ForcePairs<D>& out) {
   const std::size_t n = b.n;
   out.reserve(b.j.size());
-  const bool viscous = in.morris || in.laminar;
+  const bool wants_viscous = in.morris || in.laminar;
   for (std::size_t k = 0; k < n; ++k) {  // the gather
     const std::uint32_t j = b.j[k];
     const Vec<D>& vj = P.v[j];
@@ -101,8 +106,10 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
     out.inv_rho[k] = P.inv_rho[j];
     out.mass[k] = P.mass[j];
     out.p[k] = P.p[j];
-    if (viscous) {
-      const bool mobile_j = moves(P.phase[j]);
+    out.phase[k] = P.phase[j];
+    out.same_material[k] = P.material[j] == in.material_i;
+    if (wants_viscous) {
+      const bool mobile_j = moves(out.phase[k]);
       for (int a = 0; a < D; ++a)
         out.visc_v[a][k] = mobile_j || !in.wall_velocity ? out.v[a][k] : in.vi[a] - P.v_wall[j][a];
       if (in.morris) out.mu_sum[k] = mobile_j ? in.mu_i + P.mu_eff[j] : 2.0 * in.mu_i;

@@ -124,6 +124,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           batch.gradient_factors(kernel);
           ForcePairInputs<D> in;
           in.vi = vi;
+          in.material_i = mat_i;
           in.rho_i = rho_i;
           in.inv_rho_i = inv_rho_i;
           in.p_i = p_i;
@@ -149,12 +150,12 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           BasalFriction::Wall<D> bed;   // the static bed around i, the same
           Real signal = 0;
           for (std::size_t k = 0; k < batch.n; ++k) {
-            const std::size_t j = batch.j[k];
-            const Phase ph_j = P.phase[j];
+            [[maybe_unused]] const std::size_t j = batch.j[k];
+            const Phase ph_j = pairs.phase[k];
             const bool mobile_j = moves(ph_j);
             if (!mobile_i && !mobile_j) continue;  // two walls: nothing happens
             drho += pairs.continuity[k];           // (1.1)
-            if (diffuses && ph_j != Phase::Boundary && P.material[j] == mat_i) drho += pairs.diffusion[k];
+            if (diffuses && ph_j != Phase::Boundary && pairs.same_material[k]) drho += pairs.diffusion[k];
             if (!mobile_i) continue;
 
             Vec<D> grad, v, v_visc;
