@@ -108,11 +108,11 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
     out.p[k] = P.p[j];
     out.phase[k] = P.phase[j];
     out.same_material[k] = P.material[j] == in.material_i;
-    if (wants_viscous) {
+    if (wants_viscous) {  // selects, not branches (a wall's mu_i + mu_i is its 2 mu_i exactly)
       const bool mobile_j = moves(out.phase[k]);
-      for (int a = 0; a < D; ++a)
-        out.visc_v[a][k] = mobile_j || !in.wall_velocity ? out.v[a][k] : in.vi[a] - P.v_wall[j][a];
-      if (in.morris) out.mu_sum[k] = mobile_j ? in.mu_i + P.mu_eff[j] : 2.0 * in.mu_i;
+      const Vec<D>& shown = mobile_j || !in.wall_velocity ? vj : P.v_wall[j];
+      for (int a = 0; a < D; ++a) out.visc_v[a][k] = in.vi[a] - shown[a];
+      if (in.morris) out.mu_sum[k] = in.mu_i + (mobile_j ? P.mu_eff[j] : in.mu_i);
     }
   }
   // raw pointers, so that the compiler sees the arrays do not overlap and vectorises
