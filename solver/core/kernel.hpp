@@ -42,6 +42,18 @@ class WendlandC2 {
     return grad_factor_ * t * t * t;
   }
 
+  // W[k] = value(sqrt(r2[k])) for k < n (r2 within the support), in a loop the compiler
+  // vectorises: the same arithmetic, so the same values
+  void values(const Real* __restrict r2, Real* __restrict W, std::size_t n) const {
+    const Real inv_h = inv_h_, norm = norm_;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Real q = std::sqrt(r2[k]) * inv_h;
+      const Real t = std::max(1.0 - 0.5 * q, 0.0);
+      const Real t2 = t * t;
+      W[k] = norm * t2 * t2 * (2.0 * q + 1.0);
+    }
+  }
+
   // F[k] = gradient_factor(sqrt(r2[k])) for k < n, in a loop the compiler vectorises
   // (the same arithmetic, so the same values)
   void gradient_factors(const Real* __restrict r2, Real* __restrict F, std::size_t n) const {

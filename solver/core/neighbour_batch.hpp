@@ -20,6 +20,7 @@ struct NeighbourBatch {
   std::vector<Real> r[D];  // x_i - x_j (nearest image), by component
   std::vector<Real> r2;   // |r|^2 < support^2
   std::vector<Real> F;    // grad_i W_ij = F r (gradient_factors)
+  std::vector<Real> W;    // W_ij (values)
   std::size_t n = 0;
 
   // room for `candidates` entries, none held
@@ -31,6 +32,7 @@ struct NeighbourBatch {
     for (int a = 0; a < D; ++a) r[a].resize(m);
     r2.resize(m);
     F.resize(m);
+    W.resize(m);
   }
   // the candidate is written in any case and kept if `near` (no branch)
   void offer(std::uint32_t jj, const Vec<D>& rr, Real rr2, bool near) {
@@ -40,6 +42,7 @@ struct NeighbourBatch {
     n += near ? 1u : 0u;
   }
   void gradient_factors(const WendlandC2<D>& kernel) { kernel.gradient_factors(r2.data(), F.data(), n); }
+  void values(const WendlandC2<D>& kernel) { kernel.values(r2.data(), W.data(), n); }
 };
 
 }  // namespace df

@@ -72,6 +72,26 @@ VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, cons
   return velocity_gradient(i, P, grid, kernel, [&](std::size_t j) -> const Vec<D>& { return P.v[j]; });
 }
 
+// fn(j, r, W_ij) for the neighbours j of i: over a NeighbourList in a batch, with the
+// kernel's values in one vectorised loop (the same values as one at a time)
+template <int D, class Neighbours, class Fn>
+void for_each_weighted(std::size_t i, const Particles<D>& P, const Neighbours& grid, const WendlandC2<D>& kernel,
+                       Fn&& fn) {
+  if constexpr (requires(NeighbourBatch<D>& nb) { grid.gather(i, P.x, nb); }) {
+    static thread_local NeighbourBatch<D> batch;
+    grid.gather(i, P.x, batch);
+    batch.values(kernel);
+    for (std::size_t k = 0; k < batch.n; ++k) {
+      Vec<D> r;
+      for (int a = 0; a < D; ++a) r[a] = batch.r[a][k];
+      fn(batch.j[k], r, batch.W[k]);
+    }
+  } else {
+    grid.for_each_neighbour(i, P.x,
+                            [&](std::size_t j, const Vec<D>& r, Real r2) { fn(j, r, kernel.value(std::sqrt(r2))); });
+  }
+}
+
 // Pressure of a wall particle extrapolated from the moving particles around it (Adami,
 // Hu & Adams 2012, fixed wall): sum_f W_wf [p_f + rho_f g . (x_w - x_f)] / sum_f W_wf,
 // not below zero (a wall never pulls fluid in); `none` where no moving particle is near.
@@ -79,9 +99,8 @@ template <int D, class Neighbours>
 Real wall_pressure(std::size_t i, const Particles<D>& P, const Neighbours& grid, const WendlandC2<D>& kernel,
                    const Vec<D>& g, Real none = 0) {
   Real sum = 0, weight = 0;
-  grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
+  for_each_weighted(i, P, grid, kernel, [&](std::size_t j, const Vec<D>& r, Real w) {
     if (!moves(P.phase[j])) return;
-    const Real w = kernel.value(std::sqrt(r2));
     sum += w * (P.p[j] + P.rho[j] * g.dot(r));  // r = x_w - x_f
     weight += w;
   });
@@ -96,9 +115,8 @@ template <int D, class Neighbours>
 Vec<D> wall_velocity(std::size_t i, const Particles<D>& P, const Neighbours& grid, const WendlandC2<D>& kernel) {
   Vec<D> sum = Vec<D>::Zero();
   Real weight = 0;
-  grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real r2) {
+  for_each_weighted(i, P, grid, kernel, [&](std::size_t j, const Vec<D>&, Real w) {
     if (!moves(P.phase[j])) return;
-    const Real w = kernel.value(std::sqrt(r2));
     sum += w * P.v[j];
     weight += w;
   });
