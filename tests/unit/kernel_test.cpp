@@ -1,11 +1,13 @@
 // Wendland C2 kernel: normalisation, gradient consistency with the value, and the
-// lattice sums the SPH operators rely on, in 2-D and 3-D.
+// lattice sums the SPH operators rely on, in 2-D and 3-D; the batched forms against the
+// one-at-a-time ones.
 #include "core/kernel.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace df {
 namespace {
@@ -105,6 +107,29 @@ TYPED_TEST(KernelTest, GradientSumVanishesAtALatticeParticle) {
   }
   EXPECT_GT(abs_sum, 0);
   EXPECT_LT(sum.norm() / abs_sum, 1e-14);
+}
+
+// The batched forms the pair loops use (gradient_factors, values: loops the compiler
+// vectorises) give the one-at-a-time values bit for bit, over the support and at its edge.
+TYPED_TEST(KernelTest, BatchedValuesAreTheOneAtATimeValues) {
+  constexpr int D = TypeParam::value;
+  const WendlandC2<D> W(smoothing_length(D, 1.0, 0.013));
+  const Real s = W.support();
+  std::vector<Real> r2;
+  for (int k = 0; k <= 1000; ++k) r2.push_back(s * s * k / 1000.0);  // 0 .. support^2
+  r2.push_back(std::nextafter(s * s, 0.0));
+  r2.push_back(s * s * 1.01);  // beyond: zero
+  std::vector<Real> F(r2.size()), V(r2.size());
+  W.gradient_factors(r2.data(), F.data(), r2.size());
+  W.values(r2.data(), V.data(), r2.size());
+  for (std::size_t k = 0; k < r2.size(); ++k) {
+    const Real r = std::sqrt(r2[k]);
+    EXPECT_EQ(F[k], W.gradient_factor(r)) << "r2 = " << r2[k];
+    EXPECT_EQ(V[k], W.value(r)) << "r2 = " << r2[k];
+  }
+  EXPECT_EQ(V.back(), 0.0);
+  EXPECT_EQ(F.back(), 0.0);
+  EXPECT_LT(F[500], 0.0);  // inside: the gradient points to the neighbour
 }
 
 TEST(Kernel, SmoothingLengthConvention) {

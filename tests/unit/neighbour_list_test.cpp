@@ -1,6 +1,6 @@
 // The two neighbour searches (lists and the cell walk) visit the same neighbours in the
 // same order with the same r and r2, bit for bit, after the particles have moved within
-// the skin; and any_listed agrees. Walls among walls list nothing, pairs of walls are
+// the skin, and gather the same into a batch (core/neighbour_batch.hpp); any_listed agrees. Walls among walls list nothing, pairs of walls are
 // left out, periodic axes wrap.
 #include "core/cell_grid.hpp"
 #include "core/neighbour_list_impl.hpp"
@@ -72,6 +72,17 @@ void compare_searches(std::array<bool, D> periodic, std::uint32_t seed) {
       ASSERT_EQ(std::memcmp(a[k].r.data(), b[k].r.data(), sizeof(Real) * D), 0);
       ASSERT_EQ(std::memcmp(&a[k].r2, &b[k].r2, sizeof(Real)), 0);
       ASSERT_FALSE(wall[i] && wall[a[k].j]) << "a pair of walls was visited";
+    }
+    // the batches the pair loops take hold the same, in the same order
+    for (const NeighbourList<D>* search : {&lists, &cells}) {
+      NeighbourBatch<D> batch;
+      search->gather(i, moved, batch);
+      ASSERT_EQ(batch.n, a.size()) << "particle " << i;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(batch.j[k], a[k].j);
+        for (int c = 0; c < D; ++c) ASSERT_EQ(std::memcmp(&batch.r[c][k], &a[k].r[c], sizeof(Real)), 0);
+        ASSERT_EQ(std::memcmp(&batch.r2[k], &a[k].r2, sizeof(Real)), 0);
+      }
     }
     // the pairs the lists hold (within support + skin at the build), against a predicate
     for (std::size_t m : {3u, 7u, 50u}) {
