@@ -9,6 +9,7 @@
 #include "physics/pair_terms.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace df {
 
@@ -39,17 +40,27 @@ VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, cons
   };
   if constexpr (requires(NeighbourBatch<D>& nb) { grid.gather(i, P.x, nb); }) {
     // a NeighbourList: the neighbours in a batch, the kernel factors in one vectorised loop
+    // (the velocities first: where every neighbour shows i's own velocity, as in a bed or
+    // a hopper at rest, no kernel is evaluated)
     static thread_local NeighbourBatch<D> batch;
+    static thread_local std::vector<Vec<D>> u_ji;
     grid.gather(i, P.x, batch);
-    batch.gradient_factors(kernel);
+    if (u_ji.size() < batch.j.size()) u_ji.resize(batch.j.size());
+    bool any_moved = false;
     for (std::size_t k = 0; k < batch.n; ++k) {
       const std::size_t j = batch.j[k];
       fluid_neighbours += P.phase[j] == Phase::Fluid;
-      const Vec<D> u_ji = u(j) - vi;
-      if ((u_ji.array() == 0).all()) continue;
-      Vec<D> grad;
-      for (int a = 0; a < D; ++a) grad[a] = batch.F[k] * batch.r[a][k];
-      add(j, u_ji, grad);
+      u_ji[k] = u(j) - vi;
+      any_moved = any_moved || !(u_ji[k].array() == 0).all();
+    }
+    if (any_moved) {
+      batch.gradient_factors(kernel);
+      for (std::size_t k = 0; k < batch.n; ++k) {
+        if ((u_ji[k].array() == 0).all()) continue;
+        Vec<D> grad;
+        for (int a = 0; a < D; ++a) grad[a] = batch.F[k] * batch.r[a][k];
+        add(batch.j[k], u_ji[k], grad);
+      }
     }
   } else {
     grid.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>& r, Real r2) {
