@@ -34,6 +34,7 @@ add_executable(debrisflow_physics_tests
   physics/basal_friction_test.cpp
   physics/dam_break_test.cpp
   physics/entrainment_test.cpp
+  physics/force_pass_test.cpp
   physics/erosion_by_stress_test.cpp
   physics/hydrostatic_test.cpp
   physics/poiseuille_test.cpp

@@ -57,6 +57,7 @@ struct ForcePairInputs {
   Real rho0_c2;                 // rho_0 / c0^2 of i's material
   Vec<D> g_hydro;
   Real minus_alpha_c = 0;       // -alpha c_bar (one sound speed), 0: no artificial term computed
+  bool viscous_velocity = false;  // gather the velocity difference the viscous term takes
   bool morris = false;          // mu_sum and the Morris factor
   bool laminar = false;         // the laminar factor with one viscosity nu
   Real nu = 0;
@@ -97,7 +98,7 @@ template <int D>
 void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForcePairInputs<D>& in, ForcePairs<D>& out) {
   const std::size_t n = b.n;
   out.reserve(b.j.size());
-  const bool wants_viscous = in.morris || in.laminar;
+  const bool wants_viscous = in.viscous_velocity || in.morris || in.laminar;
   for (std::size_t k = 0; k < n; ++k) {  // the gather
     const std::uint32_t j = b.j[k];
     const Vec<D>& vj = P.v[j];

@@ -1,5 +1,7 @@
 // The force pass of the step: continuity (1.1) with density diffusion and the momentum
-// equation (1.2), gathered per particle. The viscous term and the artificial viscosity
+// equation (1.2), gathered per particle: its neighbours taken as a batch, the arithmetic
+// every pair needs done in vectorised loops (physics/force_pairs.hpp), then summed in the
+// neighbours' order. The viscous term and the artificial viscosity
 // are chosen once per pass (one std::visit outside the loop) and fixed at compile time
 // inside it.
 #pragma once
@@ -138,6 +140,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           in.g_hydro = g_hydro;
           if constexpr (artificial)
             if (one_sound_speed && mobile_i) in.minus_alpha_c = -num.alpha * c_i;
+          in.viscous_velocity = (morris || laminar) && mobile_i;
           in.morris = morris && mobile_i;
           in.laminar = laminar && one_viscosity && mobile_i;
           in.nu = mi.nu;
@@ -158,10 +161,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             if (diffuses && ph_j != Phase::Boundary && pairs.same_material[k]) drho += pairs.diffusion[k];
             if (!mobile_i) continue;
 
-            Vec<D> grad, v, v_visc;
+            Vec<D> grad, v_visc;
             for (int a = 0; a < D; ++a) {
               grad[a] = pairs.grad[a][k];
-              v[a] = pairs.v[a][k];
               v_visc[a] = pairs.visc_v[a][k];
             }
             const Real mu = pairs.mu[k];
