@@ -27,10 +27,11 @@ class WendlandC2 {
   Real h() const { return h_; }
   Real support() const { return 2.0 * h_; }
 
+  // Both forms are branch-free (the support's edge a max, not an if), so that the
+  // batched forms below, which call them, are loops the compiler vectorises.
   Real value(Real r) const {
     const Real q = r * inv_h_;
-    if (q >= 2.0) return 0.0;
-    const Real t = 1.0 - 0.5 * q;
+    const Real t = std::max(1.0 - 0.5 * q, 0.0);
     const Real t2 = t * t;
     return norm_ * t2 * t2 * (2.0 * q + 1.0);
   }
@@ -42,26 +43,12 @@ class WendlandC2 {
     return grad_factor_ * t * t * t;
   }
 
-  // W[k] = value(sqrt(r2[k])) for k < n (r2 within the support), in a loop the compiler
-  // vectorises: the same arithmetic, so the same values
+  // W[k] = value(sqrt(r2[k])) and F[k] = gradient_factor(sqrt(r2[k])) for k < n
   void values(const Real* __restrict r2, Real* __restrict W, std::size_t n) const {
-    const Real inv_h = inv_h_, norm = norm_;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Real q = std::sqrt(r2[k]) * inv_h;
-      const Real t = std::max(1.0 - 0.5 * q, 0.0);
-      const Real t2 = t * t;
-      W[k] = norm * t2 * t2 * (2.0 * q + 1.0);
-    }
+    for (std::size_t k = 0; k < n; ++k) W[k] = value(std::sqrt(r2[k]));
   }
-
-  // F[k] = gradient_factor(sqrt(r2[k])) for k < n, in a loop the compiler vectorises
-  // (the same arithmetic, so the same values)
   void gradient_factors(const Real* __restrict r2, Real* __restrict F, std::size_t n) const {
-    const Real inv_h = inv_h_, factor = grad_factor_;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Real t = std::max(1.0 - 0.5 * (std::sqrt(r2[k]) * inv_h), 0.0);
-      F[k] = factor * t * t * t;
-    }
+    for (std::size_t k = 0; k < n; ++k) F[k] = gradient_factor(std::sqrt(r2[k]));
   }
 
  private:

@@ -45,4 +45,10 @@ struct NeighbourBatch {
   void values(const WendlandC2<D>& kernel) { kernel.values(r2.data(), W.data(), n); }
 };
 
+// A neighbour search that gathers batches (NeighbourList; a CellGrid does not): the
+// operators take the batched path for it, the one-pair visit otherwise.
+template <class Neighbours, int D>
+concept GathersBatches = requires(const Neighbours& n, std::size_t i, const std::vector<Vec<D>>& x,
+                                  NeighbourBatch<D>& b) { n.gather(i, x, b); };
+
 }  // namespace df

@@ -82,13 +82,13 @@ class NeighbourList {
   void gather(std::size_t i, const std::vector<Vec<D>>& x, NeighbourBatch<D>& b) const {
     const Vec<D> xi = x[i];
     const auto offer = [&](std::uint32_t j) {
-      Vec<D> r = xi - x[j];
-      if (periodic_) r = nearest_image(r);
-      const Real r2 = r.squaredNorm();
-      b.offer(j, r, r2, r2 < support2_);
+      Vec<D> r;
+      Real r2;
+      const bool near = distance(xi, j, x, r, r2);
+      b.offer(j, r, r2, near);
     };
     if (cells_) {
-      b.start(walk_length(i));
+      b.start(64 * std::size_t{mask_begin_[i + 1] - mask_begin_[i]});  // at most a bit a candidate
       for_each_marked(i, [&](std::uint32_t j) {
         offer(j);
         return false;
@@ -102,22 +102,21 @@ class NeighbourList {
   }
 
  private:
-  std::size_t walk_length(std::size_t i) const {
-    std::size_t length = 0;
-    const std::uint32_t slot = cell_slot_[i];
-    for (std::uint32_t k = range_begin_[slot], kend = range_begin_[slot + 1]; k < kend; ++k)
-      length += ranges_[k].second - ranges_[k].first;
-    return length;
+  // r = x_i - x_j (nearest image) and r2; true if j is within the support of xi now: the
+  // one test both searches, one pair at a time or in a batch, apply to their candidates
+  bool distance(const Vec<D>& xi, std::uint32_t j, const std::vector<Vec<D>>& x, Vec<D>& r, Real& r2) const {
+    r = xi - x[j];
+    if (periodic_) r = nearest_image(r);
+    r2 = r.squaredNorm();
+    return r2 < support2_;
   }
 
-  // fn(j, r_ij, r2) if j is within the support of xi now (nearest image): the one test
-  // both searches apply to their candidates
+  // fn(j, r_ij, r2) if j is within the support of xi now
   template <class Fn>
   void visit_if_near(const Vec<D>& xi, std::uint32_t j, const std::vector<Vec<D>>& x, Fn& fn) const {
-    Vec<D> r = xi - x[j];
-    if (periodic_) r = nearest_image(r);
-    const Real r2 = r.squaredNorm();
-    if (r2 < support2_) fn(static_cast<std::size_t>(j), r, r2);
+    Vec<D> r;
+    Real r2;
+    if (distance(xi, j, x, r, r2)) fn(static_cast<std::size_t>(j), r, r2);
   }
 
   // cells: fn(j) for every candidate j whose bit is set in i's mask, in the walk's order

@@ -45,23 +45,26 @@ struct ForcePairs {
   }
 };
 
-// What the pair arithmetic takes of particle i and of the case.
+// What the pair arithmetic takes of the case (the same for every particle of a pass) and
+// of particle i.
 template <int D>
 struct ForcePairInputs {
+  // the pass's
+  Real h = 0, eta2 = 0, eta2_visc = 0;
+  bool fourtakas = false;
+  Vec<D> g_hydro = Vec<D>::Zero();
+  bool wall_velocity = false;     // walls show P.v_wall in the viscous term
+  // particle i's
   Vec<D> vi;
-  std::uint8_t material_i;
-  Real rho_i, inv_rho_i, p_i, mu_i;
-  Real h, eta2, eta2_visc;
-  Real delta_h_c0;              // 0: no diffusion computed
-  bool fourtakas;
-  Real rho0_c2;                 // rho_0 / c0^2 of i's material
-  Vec<D> g_hydro;
-  Real minus_alpha_c = 0;       // -alpha c_bar (one sound speed), 0: no artificial term computed
+  std::uint8_t material_i = 0;
+  Real rho_i = 0, inv_rho_i = 0, p_i = 0, mu_i = 0;
+  Real delta_h_c0 = 0;            // 0: no diffusion computed
+  Real rho0_c2 = 0;               // rho_0 / c0^2 of i's material
+  Real minus_alpha_c = 0;         // -alpha c_bar (one sound speed), 0: no artificial term computed
   bool viscous_velocity = false;  // gather the velocity difference the viscous term takes
-  bool morris = false;          // mu_sum and the Morris factor
-  bool laminar = false;         // the laminar factor with one viscosity nu
+  bool morris = false;            // mu_sum and the Morris factor
+  bool laminar = false;           // the laminar factor with one viscosity nu
   Real nu = 0;
-  bool wall_velocity = false;   // walls show P.v_wall in the viscous term
 };
 
 namespace detail {
@@ -98,7 +101,6 @@ template <int D>
 void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForcePairInputs<D>& in, ForcePairs<D>& out) {
   const std::size_t n = b.n;
   out.reserve(b.j.size());
-  const bool wants_viscous = in.viscous_velocity || in.morris || in.laminar;
   for (std::size_t k = 0; k < n; ++k) {  // the gather
     const std::uint32_t j = b.j[k];
     const Vec<D>& vj = P.v[j];
@@ -109,7 +111,7 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
     out.p[k] = P.p[j];
     out.phase[k] = P.phase[j];
     out.same_material[k] = P.material[j] == in.material_i;
-    if (wants_viscous) {  // selects, not branches (a wall's mu_i + mu_i is its 2 mu_i exactly)
+    if (in.viscous_velocity) {  // selects, not branches (a wall's mu_i + mu_i is its 2 mu_i exactly)
       const bool mobile_j = moves(out.phase[k]);
       const Vec<D>& shown = mobile_j || !in.wall_velocity ? vj : P.v_wall[j];
       for (int a = 0; a < D; ++a) out.visc_v[a][k] = in.vi[a] - shown[a];

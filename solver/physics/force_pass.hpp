@@ -87,6 +87,13 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
   }
   const ArtificialTerm artificial_term = num.alpha > 0 ? ArtificialTerm{std::true_type{}} : ArtificialTerm{};
   const BasalFriction& friction = set.friction;
+  ForcePairInputs<D> pass_inputs;
+  pass_inputs.h = h;
+  pass_inputs.eta2 = eta2;
+  pass_inputs.eta2_visc = eta2_visc;
+  pass_inputs.fourtakas = diff == DiffusionModel::Fourtakas;
+  pass_inputs.g_hydro = g_hydro;
+  pass_inputs.wall_velocity = !friction.on && !P.v_wall.empty();
   std::visit(
       [&](auto visc, auto artificial_flag) {
         using V = decltype(visc);
@@ -124,27 +131,21 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           static thread_local ForcePairs<D> pairs;
           nlist.gather(i, P.x, batch);
           batch.gradient_factors(kernel);
-          ForcePairInputs<D> in;
+          ForcePairInputs<D> in = pass_inputs;
           in.vi = vi;
           in.material_i = mat_i;
           in.rho_i = rho_i;
           in.inv_rho_i = inv_rho_i;
           in.p_i = p_i;
           in.mu_i = mu_i;
-          in.h = h;
-          in.eta2 = eta2;
-          in.eta2_visc = eta2_visc;
           in.delta_h_c0 = diffuses ? delta_h_c0 : 0.0;
-          in.fourtakas = diff == DiffusionModel::Fourtakas;
           in.rho0_c2 = rho0_c2;
-          in.g_hydro = g_hydro;
           if constexpr (artificial)
             if (one_sound_speed && mobile_i) in.minus_alpha_c = -num.alpha * c_i;
           in.viscous_velocity = (morris || laminar) && mobile_i;
           in.morris = morris && mobile_i;
           in.laminar = laminar && one_viscosity && mobile_i;
           in.nu = mi.nu;
-          in.wall_velocity = !friction.on && !P.v_wall.empty();
           force_pairs(P, batch, in, pairs);
 
           Real drho = 0;

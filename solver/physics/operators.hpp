@@ -38,7 +38,7 @@ VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, cons
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) L[a][b] += (V_j * u_ji[a]) * grad[b];
   };
-  if constexpr (requires(NeighbourBatch<D>& nb) { grid.gather(i, P.x, nb); }) {
+  if constexpr (GathersBatches<Neighbours, D>) {
     // a NeighbourList: the neighbours in a batch, the kernel factors in one vectorised loop
     // (the velocities first: where every neighbour shows i's own velocity, as in a bed or
     // a hopper at rest, no kernel is evaluated)
@@ -88,7 +88,7 @@ VelocityGradient<D> velocity_gradient(std::size_t i, const Particles<D>& P, cons
 template <int D, class Neighbours, class Fn>
 void for_each_weighted(std::size_t i, const Particles<D>& P, const Neighbours& grid, const WendlandC2<D>& kernel,
                        Fn&& fn) {
-  if constexpr (requires(NeighbourBatch<D>& nb) { grid.gather(i, P.x, nb); }) {
+  if constexpr (GathersBatches<Neighbours, D>) {
     static thread_local NeighbourBatch<D> batch;
     grid.gather(i, P.x, batch);
     batch.values(kernel);
