@@ -1,5 +1,6 @@
 // SIGINT and SIGTERM: the first asks the run to stop after the current step (it then
-// writes a checkpoint and the outputs due); a second exits at once.
+// writes a checkpoint and the outputs due); a second one a second or more later exits at
+// once (one sooner is the first delivered twice, as timeout(1) does, and is ignored).
 #pragma once
 
 #include <atomic>

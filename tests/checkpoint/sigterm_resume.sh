@@ -2,7 +2,15 @@
 # to resume; the resumed run ends bitwise where an uninterrupted one ends.
 source "$(dirname "$0")/common.sh"
 "$BIN" run "$CASE" --out "$OUT/straight" "${SHORT[@]}" --set time.end=1.5 >/dev/null || fail "the uninterrupted run failed"
-timeout --preserve-status -s TERM 1 "$BIN" run "$CASE" --out "$OUT/stopped" "${SHORT[@]}" --set time.end=1.5 >"$OUT/stop.out" 2>&1
+# the signal twice, back to back, as timeout(1) sends it (to the process, then to its
+# group): one request, so still a checkpoint and the resume line (a handler that took the
+# second for a second request failed this 7 times in 10 here)
+"$BIN" run "$CASE" --out "$OUT/stopped" "${SHORT[@]}" --set time.end=1.5 >"$OUT/stop.out" 2>&1 &
+pid=$!
+sleep 1
+kill -TERM $pid
+kill -TERM $pid 2>/dev/null
+wait $pid
 rc=$?
 [ $rc -eq 143 ] || fail "exit status $rc after SIGTERM, expected 143: $(cat "$OUT/stop.out")"
 grep -q "resume with: debrisflow run --restart $OUT/stopped" "$OUT/stop.out" || fail "no resume line: $(cat "$OUT/stop.out")"
