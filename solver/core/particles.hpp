@@ -20,13 +20,15 @@ namespace df {
 // case needs; all by default). resize_derived() leaves the derived ones a run does not
 // use empty, drop_unused_state() the state ones (which checkpoints then hold empty).
 struct OptionalFields {
-  bool tau = true;      // the stress-tensor viscous operator
-  bool x_start = true;  // the symplectic scheme
-  bool v_wall = true;   // no-slip viscous walls
+  bool tau = true;        // the stress-tensor viscous operator
+  bool x_start = true;    // the symplectic scheme
+  bool v_wall = true;     // no-slip viscous walls
+  bool rheology = true;   // a viscoplastic material: shear_rate, mu_eff, tau_y, lambda, yielded
   // state
   bool release_time = true;  // timed gates
   bool at_rest = true;       // the phase change's clocks
   bool pore = true;          // an evolving pore pressure: sigma_eff, solid_frac, coarse
+  bool bed_reference = true;  // bed sediment: initial_position, displacement (erosion)
 };
 
 template <int D>
@@ -39,11 +41,11 @@ struct Particles {
   std::vector<Real> rho;          // density rho^n
   std::vector<Real> rho_prev;     // density rho^{n-1} (Verlet history)
   std::vector<Real> mass;
+  // (x0, disp and the five after phase are empty in runs that do not use them: OptionalFields)
   std::vector<Vec<D>> x0;    // initial position (erosion: initial bed surface)
   std::vector<Vec<D>> disp;  // displacement since the start, unwrapped across periodic sides
   std::vector<std::uint8_t> material;
   std::vector<Phase> phase;
-  // (the five below are empty in runs that do not use them: OptionalFields)
   std::vector<Real> at_rest;       // time a mobile bed particle has been at rest, unyielded; a static one overloaded (criterion: stress)
   std::vector<Real> release_time;  // a gate particle is removed at this time (else infinity)
   std::vector<Real> sigma_eff;     // effective pressure sigma' (evolving pore pressure)
@@ -59,6 +61,7 @@ struct Particles {
   std::vector<Real> drho;             // drho/dt (1.1) + density diffusion
   std::vector<Real> signal;           // max_j h |v_ij . r_ij| / (r^2 + eta^2), for the time step
   std::vector<Mat<D>> tau;            // viscous (deviatoric) stress, tau = 2 mu_eff D (3.1)
+  // the rheology's (empty without a viscoplastic material: OptionalFields::rheology)
   std::vector<Real> shear_rate;       // equivalent shear rate sqrt(2 D:D)
   std::vector<Real> mu_eff;           // effective dynamic viscosity (3.2), after the cap
   std::vector<Real> tau_y;            // yield stress (MC, or DP (3.4)-(3.5) with softening (3.9))
@@ -122,16 +125,26 @@ struct Particles {
   // ones the run does not need to nothing.
   void resize_derived() {
     const std::size_t n = size();
-    visit_derived([n](const char*, auto& field) {
+    visit_derived([&](const char* name, auto& field) {
       using T = typename std::decay_t<decltype(field)>::value_type;
-      if constexpr (std::is_arithmetic_v<T>)
+      if (!keeps_derived(name))
+        std::vector<T>().swap(field);
+      else if constexpr (std::is_arithmetic_v<T>)
         field.resize(n, T{0});
       else
         field.resize(n, T::Zero());
     });
-    if (!optional.tau) std::vector<Mat<D>>().swap(tau);
-    if (!optional.x_start) std::vector<Vec<D>>().swap(x_start);
-    if (!optional.v_wall) std::vector<Vec<D>>().swap(v_wall);
+  }
+
+  // False for a derived field the run does not keep (the one place that says which
+  // field each OptionalFields flag covers, as keeps_state for the state).
+  bool keeps_derived(std::string_view name) const {
+    if (name == "tau") return optional.tau;
+    if (name == "x_start") return optional.x_start;
+    if (name == "v_wall") return optional.v_wall;
+    if (name == "shear_rate" || name == "mu_eff" || name == "tau_y" || name == "lambda" || name == "yielded")
+      return optional.rheology;
+    return true;
   }
 
   // Frees the state fields the run does not use (after the set-up, and after a restart
@@ -148,6 +161,7 @@ struct Particles {
     if (name == "release_time") return optional.release_time;
     if (name == "at_rest") return optional.at_rest;
     if (name == "sigma_eff" || name == "solid_frac" || name == "coarse") return optional.pore;
+    if (name == "initial_position" || name == "displacement") return optional.bed_reference;
     return true;
   }
 

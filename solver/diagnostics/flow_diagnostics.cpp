@@ -99,7 +99,8 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
       for (const std::size_t k : window)
         above += P.mass[k] * g_normal * std::clamp<Real>((P.x[k][D - 1] - z) / dp + 0.5, 0.0, 1.0);
       above /= area;
-      const Real effective = mats[P.material[j]].pore ? P.sigma_eff[j] : (1.0 - P.lambda[j]) * above;
+      const Real lambda_j = P.lambda.empty() ? 0.0 : P.lambda[j];  // none without a viscoplastic material
+      const Real effective = mats[P.material[j]].pore ? P.sigma_eff[j] : (1.0 - lambda_j) * above;
       sw += above;
       sww += above * above;
       ss += effective;

@@ -204,11 +204,12 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           }
           if (friction.on && mobile_i && (wall.weight > 0 || bed.weight > 0)) {  // next to a wall or bed
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
+            const Real lambda_i = P.lambda.empty() ? 0.0 : P.lambda[i];  // none without a viscoplastic material
             const Real speed2 =
                 set.columns ? (*set.column_velocity)[set.columns->of(P.x[i])].squaredNorm() : Real(-1.0);
-            acc += friction.acceleration<D>(wall, vi, P.lambda[i], rho_i, friction.tan_phi, sigma_eff, speed2);
+            acc += friction.acceleration<D>(wall, vi, lambda_i, rho_i, friction.tan_phi, sigma_eff, speed2);
             const Real tan_bed = mi.surface_tan_phi > 0 ? mi.surface_tan_phi : friction.tan_phi;
-            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, P.lambda[i], rho_i, tan_bed, sigma_eff, speed2);
+            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, lambda_i, rho_i, tan_bed, sigma_eff, speed2);
             acc += a_bed;
             if (bed_force) {  // the friction's reaction along the bed, the normal force into it
               (*bed_force)[i] = -P.mass[i] * a_bed;

@@ -19,6 +19,7 @@ namespace df {
 template <int D>
 void verlet_update(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& dom, Real dt, bool euler) {
   const Real two_dt = 2.0 * dt, half_dt2 = 0.5 * dt * dt;
+  const bool track = !P.disp.empty();  // the bed's displacements (OptionalFields::bed_reference)
   for_each_particle(P.size(), [&](std::size_t i) {
     const Real rho_new = euler ? P.rho[i] + dt * P.drho[i] : P.rho_prev[i] + two_dt * P.drho[i];
     P.rho_prev[i] = P.rho[i];
@@ -31,7 +32,7 @@ void verlet_update(Particles<D>& P, const std::vector<Material>& materials, cons
     const Vec<D> v_new = euler ? Vec<D>(P.v[i] + dt * a) : Vec<D>(P.v_prev[i] + two_dt * a);
     const Vec<D> step = dt * P.v[i] + half_dt2 * a;
     P.x[i] += step;
-    P.disp[i] += step;
+    if (track) P.disp[i] += step;
     dom.wrap(P.x[i]);
     P.v_prev[i] = P.v[i];
     P.v[i] = v_new;
@@ -62,6 +63,7 @@ void symplectic_predict(Particles<D>& P, const std::vector<Material>& materials,
 // rho^{n+1} = rho^n + dt R^{n+1/2}.
 template <int D>
 void symplectic_correct(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& dom, Real dt) {
+  const bool track = !P.disp.empty();  // the bed's displacements (OptionalFields::bed_reference)
   for_each_particle(P.size(), [&](std::size_t i) {
     const Real rho_new = P.rho_prev[i] + dt * P.drho[i];
     if (!moves(P.phase[i])) {
@@ -72,7 +74,7 @@ void symplectic_correct(Particles<D>& P, const std::vector<Material>& materials,
     const Vec<D> v_new = P.v_prev[i] + dt * P.acc[i];
     const Vec<D> step = 0.5 * dt * (P.v_prev[i] + v_new);
     P.x[i] = P.x_start[i] + step;
-    P.disp[i] += step;
+    if (track) P.disp[i] += step;
     dom.wrap(P.x[i]);
     P.v[i] = v_new;
   });

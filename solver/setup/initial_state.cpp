@@ -200,6 +200,9 @@ OptionalFields optional_fields(const CaseConfig& cfg) {
   f.at_rest = cfg.phase_change.enabled && viscoplastic;  // Simulation::change_phase works only then
   f.pore = std::any_of(cfg.materials.begin(), cfg.materials.end(),
                        [](const MaterialConfig& m) { return m.pore_pressure.has_value(); });
+  f.rheology = viscoplastic;  // Simulation::compute_rheology runs only then
+  f.bed_reference = std::any_of(cfg.geometry.begin(), cfg.geometry.end(),
+                                [](const PrimitiveConfig& g) { return g.kind == ParticleKind::Sediment; });
   // release_time: kept where some particle has a gate's time (known once the seeds are
   // made; an estimate counts it)
   return f;

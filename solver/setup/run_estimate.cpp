@@ -32,12 +32,10 @@ struct FieldBytes {
     p.visit_state([&](const char* name, const auto& f) {
       if (p.keeps_state(name)) state += element_bytes(f);
     });
-    p.visit_derived([&](const char*, const auto& f) { derived += element_bytes(f); });
-    const OptionalFields& kept = p.optional;
-    tau = kept.tau;
-    if (!kept.tau) derived -= sizeof(Mat<D>);
-    if (!kept.x_start) derived -= sizeof(Vec<D>);
-    if (!kept.v_wall) derived -= sizeof(Vec<D>);
+    p.visit_derived([&](const char* name, const auto& f) {
+      if (p.keeps_derived(name)) derived += element_bytes(f);
+    });
+    tau = p.optional.tau;
   }
 };
 

@@ -44,11 +44,13 @@ StateView output_view(const OutputSources<D>& in) {
   add("material", FieldType::UInt8, 1, P.material.data());
   add("state", FieldType::UInt8, 1, P.phase.data());
   add("id", FieldType::UInt32, 1, P.id.data());
-  add("displacement", FieldType::Float64, D, P.disp.data());
-  add("lambda", FieldType::Float64, 1, P.lambda.data());
-  add("mu_eff", FieldType::Float64, 1, P.mu_eff.data());
-  add("tau_y", FieldType::Float64, 1, P.tau_y.data());
-  add("shear_rate", FieldType::Float64, 1, P.shear_rate.data());
+  if (!P.disp.empty()) add("displacement", FieldType::Float64, D, P.disp.data());  // runs with a bed
+  if (!P.lambda.empty()) {  // runs with a viscoplastic material
+    add("lambda", FieldType::Float64, 1, P.lambda.data());
+    add("mu_eff", FieldType::Float64, 1, P.mu_eff.data());
+    add("tau_y", FieldType::Float64, 1, P.tau_y.data());
+    add("shear_rate", FieldType::Float64, 1, P.shear_rate.data());
+  }
   if (std::any_of(in.materials.begin(), in.materials.end(), [](const Material& m) { return m.pore.has_value(); })) {
     // the evolving pore pressure's state: sigma' (Pa) and the solid fraction m
     add("effective_pressure", FieldType::Float64, 1, P.sigma_eff.data());

@@ -15,12 +15,14 @@ n = data.GetNumberOfPoints()
 assert n > 1000, n
 assert data.GetNumberOfVerts() == n, "one vertex cell per particle"
 pd = data.GetPointData()
-for name, comps in [("velocity", 3), ("density", 1), ("pressure", 1), ("material", 1), ("state", 1),
-                    ("displacement", 3), ("mu_eff", 1), ("lambda", 1), ("tau_y", 1), ("shear_rate", 1), ("id", 1)]:
+for name, comps in [("velocity", 3), ("density", 1), ("pressure", 1), ("material", 1), ("state", 1), ("id", 1)]:
     arr = pd.GetArray(name)
     assert arr is not None, f"missing array {name}"
     assert arr.GetNumberOfComponents() == comps, (name, arr.GetNumberOfComponents())
     assert arr.GetNumberOfTuples() == n, name
+# a Newtonian run without a bed holds no rheology fields and no displacements (docs/insitu.md)
+for name in ["displacement", "mu_eff", "lambda", "tau_y", "shear_rate"]:
+    assert pd.GetArray(name) is None, f"array {name} in a Newtonian run without a bed"
 rho = pd.GetArray("density").GetRange()
 assert 990 < rho[0] and rho[1] < 1100, rho
 # 2-D case: points lie in the x-z plane
