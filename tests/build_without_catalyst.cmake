@@ -6,7 +6,9 @@ run_checked(WHAT "configuring" COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${BUILD}
 if(NOT out MATCHES "The following features have been disabled:[^\n]*\n+ \\* Catalyst")
   message(FATAL_ERROR "the configure summary does not list Catalyst as disabled:\n${out}")
 endif()
-run_checked(WHAT "building" COMMAND ${CMAKE_COMMAND} --build ${BUILD} -j 2)
+# only what the unit and command-line tests run (the physics tests are the same code with
+# or without the adaptor, and built by the main build)
+run_checked(WHAT "building" COMMAND ${CMAKE_COMMAND} --build ${BUILD} -j 2 --target debrisflow debrisflow_unit_tests)
 run_checked(WHAT "the unit and command-line tests without Catalyst" SHOW
             COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${BUILD} -L "unit|cli" --output-on-failure -j 2)
 execute_process(COMMAND ${BUILD}/app/debrisflow run ${SOURCE}/cases/dam_break_2d.yaml --out ${BUILD}/refused
