@@ -90,24 +90,34 @@ TEST(Restart, OnlyTheStateFieldsARunUses) {
   const Particles<2>& P = dam.particles();
   EXPECT_TRUE(P.release_time.empty() && P.at_rest.empty() && P.sigma_eff.empty() && P.solid_frac.empty() &&
               P.coarse.empty());
+  // no bed: no initial positions or displacements; Newtonian: none of the rheology's fields
+  EXPECT_TRUE(P.x0.empty() && P.disp.empty());
+  EXPECT_TRUE(P.shear_rate.empty() && P.mu_eff.empty() && P.tau_y.empty() && P.lambda.empty() && P.yielded.empty());
   Simulation<2> gate(test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2"}));
   const Particles<2>& G = gate.particles();
   EXPECT_EQ(G.release_time.size(), G.size());
   EXPECT_EQ(G.sigma_eff.size(), G.size());
   EXPECT_EQ(G.coarse.size(), G.size());
+  EXPECT_EQ(G.mu_eff.size(), G.size());  // viscoplastic debris
+  EXPECT_EQ(G.lambda.size(), G.size());
+  EXPECT_TRUE(G.x0.empty() && G.disp.empty());  // a rigid bed
+  Simulation<2> strip(test::load_case(test::source_path("cases/bed_strip_entrainment_2d.yaml")));
+  EXPECT_EQ(strip.particles().x0.size(), strip.particles().size());  // a bed, whose erosion they measure
+  EXPECT_EQ(strip.particles().disp.size(), strip.particles().size());
 
   for (int k = 0; k < 50; ++k) dam.step();
   SolverState older = dam.save_state();
   const std::size_t n = P.size();
   for (auto& a : older.arrays)
-    if (a.name == "release_time" || a.name == "at_rest" || a.name == "sigma_eff") {
+    if (a.name == "release_time" || a.name == "at_rest" || a.name == "sigma_eff" || a.name == "displacement") {
       ASSERT_EQ(a.count, 0u) << a.name;
       a.count = n;
-      a.bytes.assign(n * sizeof(Real), 0);
+      a.bytes.assign(n * (a.name == "displacement" ? sizeof(Vec<2>) : sizeof(Real)), 0);
     }
   Simulation<2> resumed(test::load_case(test::source_path("cases/dam_break_2d.yaml"), {"dp=0.0146"}));
   resumed.restore_state(older);
-  EXPECT_TRUE(resumed.particles().release_time.empty() && resumed.particles().sigma_eff.empty());
+  EXPECT_TRUE(resumed.particles().release_time.empty() && resumed.particles().sigma_eff.empty() &&
+              resumed.particles().disp.empty());
   for (int k = 0; k < 50; ++k) {
     dam.step();
     resumed.step();
