@@ -113,6 +113,7 @@ TEST(ErosionByStress, WetBedFailsToTheDepthTheBalanceGives) {
   struct Load {
     double h_d, S;
   };
+  Outcome base;  // the case as it is (0.15 m of debris, S = 1)
   for (const Load& l : {Load{0.15, 1.0}, Load{0.30, 1.0}, Load{0.15, 0.5}}) {
     const std::vector<std::string> set = {"geometry.2.box.max=[0.2," + std::to_string(0.3 + l.h_d) + "]",
                                           "materials.bed.sediment.saturation=" + std::to_string(l.S)};
@@ -121,7 +122,15 @@ TEST(ErosionByStress, WetBedFailsToTheDepthTheBalanceGives) {
     const double expected = failure_depth(l.h_d, l.S);
     std::printf("debris %.2f m, S = %.1f: failed to %.3f m, the balance says %.4f m\n", l.h_d, l.S, depth, expected);
     EXPECT_NEAR(depth, expected, 1.5 * o.dp);
+    if (l.h_d == 0.15 && l.S == 1.0) base = o;
   }
+  // mu_max is a numerical cap: doubled (debris and bed), the failed depth moves by less
+  // than one particle layer (one run of the case fewer than a test of its own)
+  const Outcome doubled = run(file, {"materials.debris.mu_max=20000", "materials.bed.mu_max=2000"}, 0.1);
+  std::printf("mobile bed particles: %zu, with mu_max doubled %zu\n", base.mobile, doubled.mobile);
+  EXPECT_GT(base.mobile, 0u);
+  EXPECT_LE(std::abs(static_cast<long>(base.mobile) - static_cast<long>(doubled.mobile)), static_cast<long>(base.row))
+      << "the failed depth moved by more than one particle layer";
   EXPECT_NEAR(failure_depth(0.15, 1.0), 0.0998, 1e-4);  // the case file's comment
   EXPECT_EQ(failure_depth(0.15, 0.5), 0.0);             // B = 0.303 < 1 - tan31 / a = 0.364
 }
@@ -135,16 +144,6 @@ TEST(ErosionByStress, WetBedFailsToTheSameDepthIn3D) {
               failure_depth(0.15, 1.0));
   EXPECT_EQ(o.row, 144u);
   EXPECT_NEAR(depth, failure_depth(0.15, 1.0), 1.5 * o.dp);
-}
-
-TEST(ErosionByStress, DoublingMuMaxChangesNothing) {
-  const char* file = "cases/bed_failure_depth_2d.yaml";
-  const Outcome base = run(file, {}, 0.1);
-  const Outcome doubled = run(file, {"materials.debris.mu_max=20000", "materials.bed.mu_max=2000"}, 0.1);
-  std::printf("mobile bed particles: %zu, with mu_max doubled %zu\n", base.mobile, doubled.mobile);
-  EXPECT_GT(base.mobile, 0u);
-  EXPECT_LE(std::abs(static_cast<long>(base.mobile) - static_cast<long>(doubled.mobile)), static_cast<long>(base.row))
-      << "the failed depth moved by more than one particle layer";
 }
 
 }  // namespace
