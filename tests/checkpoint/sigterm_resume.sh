@@ -7,7 +7,13 @@ source "$(dirname "$0")/common.sh"
 # second for a second request failed this 7 times in 10 here)
 "$BIN" run "$CASE" --out "$OUT/stopped" "${SHORT[@]}" --set time.end=1.5 >"$OUT/stop.out" 2>&1 &
 pid=$!
-sleep 1
+# once it is stepping (its handlers installed: the estimate after its first 100 steps), not
+# after a fixed time a loaded machine may not have reached
+for _ in $(seq 300); do
+  grep -q "estimated wall time" "$OUT/stop.out" && break
+  sleep 0.1
+done
+sleep 0.5
 kill -TERM $pid
 kill -TERM $pid 2>/dev/null
 wait $pid
