@@ -112,10 +112,17 @@ class Particles:
         self.xyz = vtk_to_numpy(data.GetPoints().GetData())
         self.state = vtk_to_numpy(data.GetPointData().GetArray("state"))
 
+    # the arrays that only some runs carry, and what brings them (docs/insitu.md)
+    ONLY_WITH = {"lambda": "a viscoplastic material", "mu_eff": "a viscoplastic material",
+                 "tau_y": "a viscoplastic material", "shear_rate": "a viscoplastic material",
+                 "displacement": "a bed (sediment)", "effective_pressure": "an evolving pore pressure",
+                 "solid_fraction": "an evolving pore pressure", "coarse": "segregation"}
+
     def array(self, name):
         a = self._data.GetPointData().GetArray(name)
         if a is None:
-            raise KeyError("the particles channel has no array '%s'" % name)
+            why = " (it comes only with %s)" % Particles.ONLY_WITH[name] if name in Particles.ONLY_WITH else ""
+            raise KeyError("the particles channel has no array '%s'%s" % (name, why))
         return self._np(a)
 
 

@@ -29,6 +29,13 @@ add_test(NAME insitu.broken_at_load
   COMMAND ${CMAKE_COMMAND} -DBIN=${bin} -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
           -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/../cases/broken_at_load.py -DOUT=${CMAKE_CURRENT_BINARY_DIR}/broken
           -P ${CMAKE_CURRENT_SOURCE_DIR}/broken_at_load.cmake)
+# A shipped pipeline on a run that lacks its array (the pore-pressure map on a Newtonian
+# dam break): refused at load, naming the array and what brings it.
+add_test(NAME insitu.pipeline_needs_its_array
+  COMMAND ${CMAKE_COMMAND} -DBIN=${bin} -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
+          -DSCRIPT=${PROJECT_SOURCE_DIR}/pipelines/pore_pressure_ratio.py -DOUT=${CMAKE_CURRENT_BINARY_DIR}/needs_array
+          "-DEXPECT=KeyError: \"the particles channel has no array 'lambda' \\(it comes only with a viscoplastic material\\)\""
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/broken_at_load.cmake)
 add_test(NAME insitu.broken_later
   COMMAND ${CMAKE_COMMAND} -DBIN=${bin} -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
           -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/../cases/broken_later.py -DOUT=${CMAKE_CURRENT_BINARY_DIR}/later
@@ -46,5 +53,6 @@ set_tests_properties(insitu.finish_fails_softly PROPERTIES LABELS insitu TIMEOUT
 set_tests_properties(insitu.all_pipelines PROPERTIES FIXTURES_SETUP insitu_run)
 set_tests_properties(insitu.images_show_the_front PROPERTIES FIXTURES_REQUIRED insitu_run LABELS insitu TIMEOUT 120)
 set_tests_properties(insitu.views_without_xvfb PROPERTIES LABELS insitu TIMEOUT 60)
-set_tests_properties(insitu.all_pipelines insitu.views_3d insitu.missing_script insitu.broken_at_load insitu.broken_later
+set_tests_properties(insitu.all_pipelines insitu.views_3d insitu.missing_script insitu.broken_at_load
+  insitu.pipeline_needs_its_array insitu.broken_later
   PROPERTIES LABELS insitu TIMEOUT 600 PROCESSORS 2)

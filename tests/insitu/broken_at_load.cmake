@@ -1,4 +1,4 @@
-# A pipeline that raises when imported stops the run before the first step, with the
+# A pipeline that raises when imported (or when it first reads the data) stops the run before the first step, with the
 # script's name and the Python error on one line, and a non-zero exit.
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${BIN} run ${CASE} --out ${OUT} --quiet --catalyst ${SCRIPT}
@@ -6,7 +6,12 @@ execute_process(COMMAND ${BIN} run ${CASE} --out ${OUT} --quiet --catalyst ${SCR
 if(rc EQUAL 0)
   message(FATAL_ERROR "the run did not fail:\n${out}\n${err}")
 endif()
-string(REGEX MATCH "error: pipeline [^\n]*broken_at_load.py failed to load: RuntimeError: this pipeline is broken on purpose \\(broken_at_load.py, line [0-9]+\\)" line "${err}")
+# EXPECT: what the line says after "failed to load: " (default: the broken script's error)
+if(NOT DEFINED EXPECT)
+  set(EXPECT "RuntimeError: this pipeline is broken on purpose \\(broken_at_load.py, line [0-9]+\\)")
+endif()
+get_filename_component(script_name ${SCRIPT} NAME)
+string(REGEX MATCH "error: pipeline [^\n]*${script_name} failed to load: ${EXPECT}" line "${err}")
 if(NOT line)
   message(FATAL_ERROR "no clear error line:\n${err}")
 endif()
