@@ -79,10 +79,11 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
 template <int D>
 void Simulation<D>::step() {
   if (gates_ && release_gates()) rebuild_neighbours();  // a timed gate opens
-  if (cfg_.numerics.integrator == Integrator::Symplectic)
-    advance_symplectic();
-  else
-    advance_verlet();
+  switch (cfg_.numerics.integrator) {
+    case Integrator::Symplectic: advance_symplectic(); break;
+    case Integrator::Leapfrog: advance_leapfrog(); break;
+    case Integrator::Verlet: advance_verlet(); break;
+  }
   if (cfg_.phase_change.enabled) change_phase();  // static <-> mobile sediment (3.1)
   const bool removed = remove_escaped();          // particles that left the domain
   update_pressure();                              // Tait (1.4) for the new densities
@@ -138,11 +139,23 @@ void Simulation<D>::advance_verlet() {
 template <int D>
 void Simulation<D>::advance_symplectic() {
   evaluate_rates();
-  const Real dt = time_step();  // (2.5), from the rates at t^n
-  symplectic_predict(dt);       // to t^{n+1/2}
+  const Real dt = time_step();                  // (2.5), from the rates at t^n
+  df::symplectic_predict(P_, materials_, dt);  // to t^{n+1/2}
   update_pressure();
   evaluate_rates();
-  symplectic_correct(dt);  // to t^{n+1}
+  df::symplectic_correct(P_, materials_, grid_.domain(), dt);  // to t^{n+1}
+}
+
+// Leapfrog: one evaluation of the rates a step, at x^n, rho^n and v^{n-1/2} (P_.v holds
+// the half-step velocity), the kick, then drho/dt again with the kicked velocities for
+// the drift of densities and positions (physics/integrators.hpp).
+template <int D>
+void Simulation<D>::advance_leapfrog() {
+  evaluate_rates();
+  const Real dt = time_step();  // (2.5), from the rates at t^n
+  df::leapfrog_kick(P_, dt);    // v^{n+1/2}
+  density_rate_pass(P_, nlist_, kernel_, materials_, cfg_.numerics, eta2_, gravity_, grid_.domain());
+  df::leapfrog_drift(P_, materials_, grid_.domain(), dt);  // rho^{n+1}, x^{n+1}
 }
 
 template <int D>
@@ -220,16 +233,6 @@ void Simulation<D>::verlet_update(Real dt) {
   const bool euler = counters_.verlet_counter == 0;
   counters_.verlet_counter = (counters_.verlet_counter + 1) % cfg_.numerics.verlet_steps;
   df::verlet_update(P_, materials_, grid_.domain(), dt, euler);
-}
-
-template <int D>
-void Simulation<D>::symplectic_predict(Real dt) {
-  df::symplectic_predict(P_, materials_, dt);
-}
-
-template <int D>
-void Simulation<D>::symplectic_correct(Real dt) {
-  df::symplectic_correct(P_, materials_, grid_.domain(), dt);
 }
 
 // Phase change (section 3.1): a static bed particle that yields (or that its column's

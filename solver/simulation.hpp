@@ -64,13 +64,12 @@ class Simulation final : public Solver {
   // the stages of step(), in order
   void advance_verlet();
   void advance_symplectic();
+  void advance_leapfrog();
   void evaluate_rates();    // compute_rheology() then compute_forces()
   void compute_rheology();  // velocity gradient, (3.3), (3.2), yield, (3.8)-(3.9)
   void compute_forces();    // (1.1) with density diffusion, (1.2)
   Real time_step();         // (2.5)
-  void verlet_update(Real dt);
-  void symplectic_predict(Real dt);
-  void symplectic_correct(Real dt);
+  void verlet_update(Real dt);  // with the Euler step's counter
   void change_phase();     // section 3.1
   bool remove_escaped();   // true if any particle was removed
   bool release_gates();    // removes gate particles whose time has come; true if any

@@ -74,7 +74,10 @@ struct PrimitiveConfig {
 };
 
 enum class ViscosityModel { Artificial, Laminar };
-enum class Integrator { Verlet, Symplectic };
+// verlet: the paper's; symplectic: DualSPHysics' predictor-corrector (two evaluations a
+// step); leapfrog: kick-drift with the density summed after the kick (one evaluation and
+// a density-rate pass a step; docs/model.md, "Time integration")
+enum class Integrator { Verlet, Symplectic, Leapfrog };
 // How the viscous term of (1.2) is discretised for viscoplastic cases: the Morris-type
 // operator with the particles' mu_eff, or the paper's sum m_j (tau_i + tau_j)/(rho_i rho_j) grad W.
 enum class ViscousOperator { Morris, StressTensor };

@@ -114,8 +114,10 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
   nc.expected_max_speed = n.real("expected_max_speed", 0.0, Range::non_negative());
   nc.sound_speed_factor = n.real("sound_speed_factor", 10.0, Range::at_least(1));
   nc.integrator = n.choice<Integrator>(
-      "integrator", {{"verlet", Integrator::Verlet}, {"symplectic", Integrator::Symplectic}}, Integrator::Verlet);
-  if (nc.integrator == Integrator::Symplectic && n.has("verlet_steps"))
+      "integrator",
+      {{"verlet", Integrator::Verlet}, {"symplectic", Integrator::Symplectic}, {"leapfrog", Integrator::Leapfrog}},
+      Integrator::Verlet);
+  if (nc.integrator != Integrator::Verlet && n.has("verlet_steps"))
     n.fail("verlet_steps", "only used with integrator: verlet");
   nc.verlet_steps = n.integer("verlet_steps", 40, Range::between(1, 1000));
   nc.neighbour_skin = n.real("neighbour_skin", 0.15, Range::between(0, 1));

@@ -177,4 +177,12 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
   }
 }
 
+// (1.1) and the density diffusion of pair k added to drho, in the force pass's order
+// (a wall takes no diffusion from a wall, nor a particle from another material)
+template <int D>
+inline void add_density_rate(Real& drho, const ForcePairs<D>& pairs, std::size_t k, bool diffuses) {
+  drho += pairs.continuity[k];
+  if (diffuses && pairs.phase[k] != Phase::Boundary && pairs.same_material[k]) drho += pairs.diffusion[k];
+}
+
 }  // namespace df

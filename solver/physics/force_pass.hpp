@@ -61,25 +61,65 @@ struct ForceSettings {
   const std::vector<Vec<D>>* column_velocity = nullptr;
 };
 
+namespace detail {
+// What the force pass and the density-rate pass take of the case, and particle i's
+// share of the pair inputs that both compute.
+template <int D>
+struct PassConstants {
+  DiffusionModel diff = DiffusionModel::None;
+  Real delta_h = 0;
+  bool extrapolated = false;
+  ForcePairInputs<D> inputs;  // the pass's part
+
+  PassConstants(const NumericsConfig& num, const WendlandC2<D>& kernel, Real eta2, const Vec<D>& g,
+                const Domain<D>& domain) {
+    const Real h = kernel.h();
+    diff = num.delta > 0 ? num.diffusion : DiffusionModel::None;
+    delta_h = num.delta * h;
+    extrapolated = num.boundary == BoundaryModel::Extrapolated;
+    // Fourtakas' hydrostatic density difference: gravity along a periodic axis is held
+    // by shear, not by a pressure gradient (a periodic axis cannot carry one)
+    Vec<D> g_hydro = g;
+    for (int a = 0; a < D; ++a)
+      if (domain.periodic[static_cast<std::size_t>(a)]) g_hydro[a] = 0;
+    inputs.h = h;
+    inputs.eta2 = eta2;
+    // the physical viscous operators: a regulariser 100 times smaller than the 0.01 h^2 of
+    // the artificial terms (which weakens them by 1-2 % at r ~ dp); pressure keeps
+    // particles apart, so r^2 never comes near it
+    inputs.eta2_visc = 1e-2 * eta2;
+    inputs.fourtakas = diff == DiffusionModel::Fourtakas;
+    inputs.g_hydro = g_hydro;
+  }
+  // walls (boundary and static bed) take no diffusion from each other, only from moving
+  // particles of their material
+  bool diffuses(Phase ph_i) const { return diff != DiffusionModel::None && ph_i != Phase::Boundary; }
+  // nothing to integrate: drho, acceleration and signal zero
+  bool idle(const Particles<D>& P, std::size_t i) const {
+    return !P.active[i] || (extrapolated && P.phase[i] == Phase::Boundary);
+  }
+  ForcePairInputs<D> of_particle(const Particles<D>& P, std::size_t i, const Material& mi) const {
+    ForcePairInputs<D> in = inputs;
+    const Real c_i = mi.eos.c0();
+    in.vi = P.v[i];
+    in.material_i = P.material[i];
+    in.rho_i = P.rho[i];
+    in.inv_rho_i = P.inv_rho[i];
+    in.p_i = P.p[i];
+    in.delta_h_c0 = diffuses(P.phase[i]) ? delta_h * c_i : 0.0;
+    in.rho0_c2 = mi.eos.rho0() / (c_i * c_i);
+    return in;
+  }
+};
+}  // namespace detail
+
 template <int D>
 void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
                 const std::vector<Material>& materials, const ForceSettings<D>& set, const Vec<D>& g,
                 const Domain<D>& domain) {
   const NumericsConfig& num = *set.numerics;
-  const Real h = kernel.h();
-  const Real eta2 = set.eta2;
-  // the physical viscous operators: a regulariser 100 times smaller than the 0.01 h^2 of
-  // the artificial terms (which weakens them by 1-2 % at r ~ dp); pressure keeps
-  // particles apart, so r^2 never comes near it
-  const Real eta2_visc = 1e-2 * eta2;
-  const DiffusionModel diff = num.delta > 0 ? num.diffusion : DiffusionModel::None;
-  const Real delta_h = num.delta * h;
-  // Fourtakas' hydrostatic density difference: gravity along a periodic axis is held
-  // by shear, not by a pressure gradient (a periodic axis cannot carry one)
-  Vec<D> g_hydro = g;
-  for (int a = 0; a < D; ++a)
-    if (domain.periodic[static_cast<std::size_t>(a)]) g_hydro[a] = 0;
-  const bool extrapolated = num.boundary == BoundaryModel::Extrapolated;
+  const detail::PassConstants<D> pass(num, kernel, set.eta2, g, domain);
+  const Real eta2_visc = pass.inputs.eta2_visc;
   bool one_sound_speed = true, one_viscosity = true;
   for (const auto& m : materials) {
     one_sound_speed = one_sound_speed && m.eos.c0() == materials[0].eos.c0();
@@ -87,13 +127,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
   }
   const ArtificialTerm artificial_term = num.alpha > 0 ? ArtificialTerm{std::true_type{}} : ArtificialTerm{};
   const BasalFriction& friction = set.friction;
-  ForcePairInputs<D> pass_inputs;
-  pass_inputs.h = h;
-  pass_inputs.eta2 = eta2;
-  pass_inputs.eta2_visc = eta2_visc;
-  pass_inputs.fourtakas = diff == DiffusionModel::Fourtakas;
-  pass_inputs.g_hydro = g_hydro;
-  pass_inputs.wall_velocity = !friction.on && !P.v_wall.empty();
+  const bool wall_velocity = !friction.on && !P.v_wall.empty();  // walls show P.v_wall in the viscous term
   std::visit(
       [&](auto visc, auto artificial_flag) {
         using V = decltype(visc);
@@ -108,38 +142,27 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           const Real rho_i = P.rho[i];
           const Real inv_rho_i = P.inv_rho[i];
           const Real p_i = P.p[i];
-          const std::uint8_t mat_i = P.material[i];
-          const Material& mi = materials[mat_i];
+          const Material& mi = materials[P.material[i]];
           const Real c_i = mi.eos.c0();
           const Mat<D> tau_i = tensor ? P.tau[i] : Mat<D>::Zero();
           const Real mu_i = morris || tensor ? P.mu_eff[i] : 0.0;
-          // walls (boundary and static bed) take no diffusion from each other, only from
-          // moving particles of their material
-          const bool diffuses = diff != DiffusionModel::None && ph_i != Phase::Boundary;
+          const bool diffuses = pass.diffuses(ph_i);
           std::vector<Vec<D>>* bed_force = set.bed_force;
           if (bed_force) (*bed_force)[i].setZero();
-          if (!P.active[i] || (extrapolated && ph_i == Phase::Boundary)) {  // nothing to integrate
+          if (pass.idle(P, i)) {
             P.drho[i] = 0;
             P.acc[i].setZero();
             P.signal[i] = 0;
             return;
           }
-          const Real delta_h_c0 = delta_h * c_i;
-          const Real rho0_c2 = mi.eos.rho0() / (c_i * c_i);
 
           static thread_local NeighbourBatch<D> batch;
           static thread_local ForcePairs<D> pairs;
           nlist.gather(i, P.x, batch);
           batch.gradient_factors(kernel);
-          ForcePairInputs<D> in = pass_inputs;
-          in.vi = vi;
-          in.material_i = mat_i;
-          in.rho_i = rho_i;
-          in.inv_rho_i = inv_rho_i;
-          in.p_i = p_i;
+          ForcePairInputs<D> in = pass.of_particle(P, i, mi);
+          in.wall_velocity = wall_velocity;
           in.mu_i = mu_i;
-          in.delta_h_c0 = diffuses ? delta_h_c0 : 0.0;
-          in.rho0_c2 = rho0_c2;
           if constexpr (artificial)
             if (one_sound_speed && mobile_i) in.minus_alpha_c = -num.alpha * c_i;
           in.viscous_velocity = (morris || laminar) && mobile_i;
@@ -158,8 +181,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             const Phase ph_j = pairs.phase[k];
             const bool mobile_j = moves(ph_j);
             if (!mobile_i && !mobile_j) continue;  // two walls: nothing happens
-            drho += pairs.continuity[k];           // (1.1)
-            if (diffuses && ph_j != Phase::Boundary && pairs.same_material[k]) drho += pairs.diffusion[k];
+            add_density_rate(drho, pairs, k, diffuses);  // (1.1)
             if (!mobile_i) continue;
 
             Vec<D> grad, v_visc;
@@ -222,6 +244,31 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
         });
       },
       viscous_term(num, set.viscoplastic), artificial_term);
+}
+
+// drho/dt alone, (1.1) with the density diffusion, summed as the force pass sums it (the
+// same pairs, terms and order): for the leapfrog's density, taken after its kick.
+template <int D>
+void density_rate_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
+                       const std::vector<Material>& materials, const NumericsConfig& num, Real eta2,
+                       const Vec<D>& g, const Domain<D>& domain) {
+  const detail::PassConstants<D> pass(num, kernel, eta2, g, domain);
+  for_each_particle_balanced(P.size(), [&](std::size_t i) {
+    if (pass.idle(P, i)) {
+      P.drho[i] = 0;
+      return;
+    }
+    static thread_local NeighbourBatch<D> batch;
+    static thread_local ForcePairs<D> pairs;
+    nlist.gather(i, P.x, batch);
+    batch.gradient_factors(kernel);
+    force_pairs(P, batch, pass.of_particle(P, i, materials[P.material[i]]), pairs);
+    const bool mobile_i = moves(P.phase[i]), diffuses = pass.diffuses(P.phase[i]);
+    Real drho = 0;
+    for (std::size_t k = 0; k < batch.n; ++k)
+      if (mobile_i || moves(pairs.phase[k])) add_density_rate(drho, pairs, k, diffuses);
+    P.drho[i] = drho;
+  });
 }
 
 }  // namespace df

@@ -80,4 +80,35 @@ void symplectic_correct(Particles<D>& P, const std::vector<Material>& materials,
   });
 }
 
+// Leapfrog kick: v^{n+1/2} = v^{n-1/2} + dt F^n, the rates at x^n, rho^n with the
+// velocities v^{n-1/2} (so the viscous terms are explicit Euler, stable to the viscous
+// limit; the pressure term is the symplectic leapfrog's).
+template <int D>
+void leapfrog_kick(Particles<D>& P, Real dt) {
+  for_each_particle(P.size(), [&](std::size_t i) {
+    if (moves(P.phase[i])) P.v[i] += dt * P.acc[i];
+  });
+}
+
+// Leapfrog drift: rho^{n+1} = rho^n + dt R, R the density rate with the kicked velocities
+// v^{n+1/2} (advanced like a position, as a symplectic scheme must: a density rate taken
+// with v^{n-1/2} grows every acoustic mode), and x^{n+1} = x^n + dt v^{n+1/2}. Walls
+// evolve only their density, not below rho_0.
+template <int D>
+void leapfrog_drift(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& dom, Real dt) {
+  const bool track = !P.disp.empty();  // the bed's displacements (OptionalFields::bed_reference)
+  for_each_particle(P.size(), [&](std::size_t i) {
+    const Real rho_new = P.rho[i] + dt * P.drho[i];
+    if (!moves(P.phase[i])) {
+      P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
+      return;
+    }
+    P.rho[i] = rho_new;
+    const Vec<D> step = dt * P.v[i];
+    P.x[i] += step;
+    if (track) P.disp[i] += step;
+    dom.wrap(P.x[i]);
+  });
+}
+
 }  // namespace df

@@ -39,12 +39,12 @@ std::vector<Point> read_ko_data() {
   return out;
 }
 
-TEST(DamBreak, SurgeFrontAgainstKoshizukaOka) {
+void surge_front_against_koshizuka_oka(const std::vector<std::string>& overrides) {
   const std::vector<Point> data = read_ko_data();
   ASSERT_EQ(data.size(), 9u);
   const double L = 0.146, g = 9.81, T_max = 2.4;
   const double t_scale = std::sqrt(2 * g / L);  // T = t sqrt(2 g / L)
-  CaseConfig cfg = test::load_case(test::source_path("cases/dam_break_2d.yaml"));
+  CaseConfig cfg = test::load_case(test::source_path("cases/dam_break_2d.yaml"), overrides);
   Simulation<2> sim(cfg);
 
   std::vector<double> ts, zs;  // Z(T) of the computed front, every step
@@ -71,6 +71,13 @@ TEST(DamBreak, SurgeFrontAgainstKoshizukaOka) {
     ++compared;
   }
   EXPECT_EQ(compared, 6);
+}
+
+TEST(DamBreak, SurgeFrontAgainstKoshizukaOka) { surge_front_against_koshizuka_oka({}); }  // the case's Verlet
+
+// the leapfrog (one evaluation and a density-rate pass a step), the same tolerances
+TEST(DamBreak, SurgeFrontAgainstKoshizukaOkaLeapfrog) {
+  surge_front_against_koshizuka_oka({"numerics.integrator=leapfrog"});
 }
 
 }  // namespace

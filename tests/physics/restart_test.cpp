@@ -76,6 +76,11 @@ TEST(Restart, BitwiseEquivalentAcrossAGateRelease) {
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2"}, 3000);  // stops at 0.7 s, the doors half open
 }
 
+TEST(Restart, BitwiseEquivalentLeapfrog) {
+  // the checkpoint holds the half-step velocities the leapfrog carries
+  restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.integrator=leapfrog"}, 3000);
+}
+
 TEST(Restart, BitwiseEquivalentWithTheCellWalk) {
   // no lists: the masks are rebuilt from the checkpoint's build positions
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.neighbour_search=cells"}, 3000);

@@ -69,6 +69,13 @@ TEST(ThreadDeterminism, ViscoplasticBedStrip2D) {
                       1500);
 }
 
+TEST(ThreadDeterminism, LeapfrogGateRelease2D) {
+  // the leapfrog's density-rate pass: Coulomb bed, evolving pore pressure, Voellmy's columns
+  expect_identical<2>(
+      test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2", "numerics.integrator=leapfrog"}),
+      1500);
+}
+
 TEST(ThreadDeterminism, DamBreak3D) {
   expect_identical<3>(test::load_case(test::source_path("cases/dam_break_3d.yaml"), {"dp=0.04"}), 60);
 }
