@@ -12,6 +12,19 @@
 
 namespace df {
 
+// Sets particle i's new density; false for a wall (boundary, static bed), which evolves
+// only its density and never below rho_0 (so it never pulls fluid in), true for a
+// particle that then moves.
+template <int D>
+inline bool set_density(Particles<D>& P, const std::vector<Material>& materials, std::size_t i, Real rho_new) {
+  if (!moves(P.phase[i])) {
+    P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
+    return false;
+  }
+  P.rho[i] = rho_new;
+  return true;
+}
+
 // Verlet: v^{n+1} = v^{n-1} + 2 dt F^n, x^{n+1} = x^n + dt v^n + dt^2 F^n / 2, the same
 // for density; with `euler` (every verlet_steps steps, and the first) an Euler step
 // v^{n+1} = v^n + dt F^n decouples the two chains. Walls evolve only their density,
@@ -23,11 +36,7 @@ void verlet_update(Particles<D>& P, const std::vector<Material>& materials, cons
   for_each_particle(P.size(), [&](std::size_t i) {
     const Real rho_new = euler ? P.rho[i] + dt * P.drho[i] : P.rho_prev[i] + two_dt * P.drho[i];
     P.rho_prev[i] = P.rho[i];
-    if (!moves(P.phase[i])) {
-      P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
-      return;
-    }
-    P.rho[i] = rho_new;
+    if (!set_density(P, materials, i, rho_new)) return;
     const Vec<D> a = P.acc[i];
     const Vec<D> v_new = euler ? Vec<D>(P.v[i] + dt * a) : Vec<D>(P.v_prev[i] + two_dt * a);
     const Vec<D> step = dt * P.v[i] + half_dt2 * a;
@@ -49,11 +58,7 @@ void symplectic_predict(Particles<D>& P, const std::vector<Material>& materials,
     P.x_start[i] = P.x[i];
     P.v_prev[i] = P.v[i];
     const Real rho_half = P.rho[i] + half * P.drho[i];
-    if (!moves(P.phase[i])) {
-      P.rho[i] = std::max(rho_half, materials[P.material[i]].eos.rho0());
-      return;
-    }
-    P.rho[i] = rho_half;
+    if (!set_density(P, materials, i, rho_half)) return;
     P.x[i] += half * P.v[i];
     P.v[i] += half * P.acc[i];
   });
@@ -66,11 +71,7 @@ void symplectic_correct(Particles<D>& P, const std::vector<Material>& materials,
   const bool track = !P.disp.empty();  // the bed's displacements (OptionalFields::bed_reference)
   for_each_particle(P.size(), [&](std::size_t i) {
     const Real rho_new = P.rho_prev[i] + dt * P.drho[i];
-    if (!moves(P.phase[i])) {
-      P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
-      return;
-    }
-    P.rho[i] = rho_new;
+    if (!set_density(P, materials, i, rho_new)) return;
     const Vec<D> v_new = P.v_prev[i] + dt * P.acc[i];
     const Vec<D> step = 0.5 * dt * (P.v_prev[i] + v_new);
     P.x[i] = P.x_start[i] + step;
@@ -99,11 +100,7 @@ void leapfrog_drift(Particles<D>& P, const std::vector<Material>& materials, con
   const bool track = !P.disp.empty();  // the bed's displacements (OptionalFields::bed_reference)
   for_each_particle(P.size(), [&](std::size_t i) {
     const Real rho_new = P.rho[i] + dt * P.drho[i];
-    if (!moves(P.phase[i])) {
-      P.rho[i] = std::max(rho_new, materials[P.material[i]].eos.rho0());
-      return;
-    }
-    P.rho[i] = rho_new;
+    if (!set_density(P, materials, i, rho_new)) return;
     const Vec<D> step = dt * P.v[i];
     P.x[i] += step;
     if (track) P.disp[i] += step;
