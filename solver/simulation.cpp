@@ -54,6 +54,7 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
     segregation_ = segregation_ || m.segregates();
   }
   viscous_walls_ = P_.optional.v_wall;  // set with the particles (setup/initial_state.hpp)
+  lagged_rheology_ = P_.optional.lagged_rheology;
   for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
   std::size_t counts[4] = {0, 0, 0, 0};
   for (Phase ph : P_.phase) ++counts[static_cast<int>(ph)];
@@ -123,8 +124,22 @@ void Simulation<D>::evaluate_rates() {
     for_each_particle(P_.size(), [&](std::size_t i) {
       P_.v_wall[i] = moves(P_.phase[i]) || !P_.active[i] ? Vec<D>::Zero() : wall_velocity(i, P_, nlist_, kernel_);
     });
-  if (viscoplastic_) compute_rheology();  // grad u, D (3.3), mu_eff (3.2), tau_y (3.4)-(3.9)
-  compute_forces();                       // drho/dt (1.1) + diffusion, du/dt (1.2)
+  if (!lagged_rheology_) {
+    if (viscoplastic_) compute_rheology();  // grad u, D (3.3), mu_eff (3.2), tau_y (3.4)-(3.9)
+    compute_forces();                       // drho/dt (1.1) + diffusion, du/dt (1.2)
+    return;
+  }
+  // the lagged rheology: the force pass takes the mu_eff of the last evaluation (the first
+  // evaluation of a run its own, from a rheology pass) and gathers grad u on its pairs, from
+  // which the laws give this evaluation's mu_eff, tau_y, lambda and yield after it
+  if (!lag_ready_) {
+    compute_rheology();
+    P_.mu_lag = P_.mu_eff;
+    P_.lambda_lag = P_.lambda;
+    lag_ready_ = true;
+  }
+  compute_forces();
+  rheology_laws_pass(P_, materials_, cfg_.phase_change.yield_stress_ratio, debris_neighbours_);
 }
 
 // Verlet (the paper's scheme): one evaluation of the rates per step.
@@ -182,6 +197,10 @@ void Simulation<D>::compute_rheology() {
 template <int D>
 void Simulation<D>::compute_forces() {
   ForceSettings<D> set{&cfg_.numerics, viscoplastic_, eta2_, friction_};
+  if (lagged_rheology_) {
+    debris_neighbours_.assign(P_.size(), 0);
+    set.debris_neighbours = &debris_neighbours_;
+  }
   if (stress_erosion()) {
     bed_force_.resize(P_.size());
     set.bed_force = &bed_force_;
@@ -325,6 +344,7 @@ void Simulation<D>::restore_state(const SolverState& s) {
     if (order_[k] != k) throw std::runtime_error("the checkpoint's particles are not in cell order");
   nlist_.build(grid_, built, [&](std::size_t i) { return P_.phase[i] == Phase::Boundary; });
   update_pressure();
+  lag_ready_ = lagged_rheology_;  // the checkpoint's lagged mu_eff and lambda (restore_state refuses one without)
 }
 
 template <int D>

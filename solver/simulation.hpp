@@ -67,7 +67,7 @@ class Simulation final : public Solver {
   void advance_leapfrog();
   void evaluate_rates();    // compute_rheology() then compute_forces()
   void compute_rheology();  // velocity gradient, (3.3), (3.2), yield, (3.8)-(3.9)
-  void compute_forces();    // (1.1) with density diffusion, (1.2)
+  void compute_forces();    // (1.1) with density diffusion, (1.2); with the lagged rheology, grad u too
   Real time_step();         // (2.5)
   void verlet_update(Real dt);  // with the Euler step's counter
   void change_phase();     // section 3.1
@@ -91,6 +91,11 @@ class Simulation final : public Solver {
   bool viscous_walls_ = false;  // physical viscosity and no-slip walls: walls need their no-slip velocity
   bool pore_pressure_ = false;  // some material's pore pressure evolves
   bool segregation_ = false;    // and segregates (pore_pressure.segregation > 0)
+  // numerics.rheology_update: lagged: the force pass gathers the velocity gradient and takes
+  // the last evaluation's mu_eff; `lag_ready_` once there is a last evaluation (or a restart)
+  bool lagged_rheology_ = false;
+  bool lag_ready_ = false;
+  std::vector<std::uint16_t> debris_neighbours_;  // scratch: from the force pass to the laws
   std::vector<Real> depth_;     // scratch: the flow depth of each column (pore pressure)
   std::vector<Vec<D>> column_velocity_;  // scratch: each column's depth-averaged velocity (Voellmy)
   std::vector<Real> column_volume_;      // scratch: its moving volume

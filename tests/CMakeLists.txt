@@ -37,6 +37,7 @@ add_executable(debrisflow_physics_tests
   physics/force_pass_test.cpp
   physics/erosion_by_stress_test.cpp
   physics/hydrostatic_test.cpp
+  physics/lagged_rheology_test.cpp
   physics/poiseuille_test.cpp
   physics/pore_pressure_test.cpp
   physics/gauge_test.cpp

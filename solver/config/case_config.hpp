@@ -82,6 +82,11 @@ enum class Integrator { Verlet, Symplectic, Leapfrog };
 // operator with the particles' mu_eff, or the paper's sum m_j (tau_i + tau_j)/(rho_i rho_j) grad W.
 enum class ViscousOperator { Morris, StressTensor };
 enum class DiffusionModel { None, Molteni, Fourtakas };
+// When a viscoplastic run's rheology (velocity gradient, mu_eff, tau_y, lambda, yield) is
+// computed: in a pass of its own before each force pass (current), or from the velocity
+// gradient the force pass gathers on its own pairs, for the next evaluation's force pass
+// (lagged: one neighbour pass fewer per evaluation, mu_eff one evaluation old; docs/model.md)
+enum class RheologyUpdate { Current, Lagged };
 // How boundary particles get their pressure: Dynamic Boundary Conditions (their density
 // by continuity), or extrapolated from the fluid around them (Adami, Hu & Adams 2012).
 enum class BoundaryModel { Dynamic, Extrapolated };
@@ -99,6 +104,7 @@ struct NumericsConfig {
   Real sound_speed_factor = 10;  // C_s0 = factor * expected_max_speed when a material gives none
   Integrator integrator = Integrator::Verlet;
   int verlet_steps = 40;
+  RheologyUpdate rheology_update = RheologyUpdate::Current;
   Real neighbour_skin = 0.15;  // Verlet-list skin, as a fraction of the support 2h
   NeighbourSearch neighbour_search = NeighbourSearch::Lists;  // lists, or cells (no lists held)
   Real dt_max = 0;             // 0 = no upper bound on the time step

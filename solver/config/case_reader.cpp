@@ -120,6 +120,11 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
   if (nc.integrator != Integrator::Verlet && n.has("verlet_steps"))
     n.fail("verlet_steps", "only used with integrator: verlet");
   nc.verlet_steps = n.integer("verlet_steps", 40, Range::between(1, 1000));
+  nc.rheology_update = n.choice<RheologyUpdate>(
+      "rheology_update", {{"current", RheologyUpdate::Current}, {"lagged", RheologyUpdate::Lagged}},
+      RheologyUpdate::Current);
+  if (nc.rheology_update == RheologyUpdate::Lagged && nc.viscous_operator != ViscousOperator::Morris)
+    n.fail("rheology_update", "lagged works with the Morris viscous operator only (viscosity.operator: morris)");
   nc.neighbour_skin = n.real("neighbour_skin", 0.15, Range::between(0, 1));
   nc.neighbour_search = n.choice<NeighbourSearch>(
       "neighbour_search", {{"lists", NeighbourSearch::Lists}, {"cells", NeighbourSearch::Cells}}, NeighbourSearch::Lists);

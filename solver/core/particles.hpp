@@ -29,6 +29,7 @@ struct OptionalFields {
   bool at_rest = true;       // the phase change's clocks
   bool pore = true;          // an evolving pore pressure: sigma_eff, solid_frac, coarse
   bool bed_reference = true;  // bed sediment: initial_position, displacement (erosion)
+  bool lagged_rheology = true;  // numerics.rheology_update: lagged: lagged_mu_eff, lagged_lambda
 };
 
 template <int D>
@@ -51,6 +52,10 @@ struct Particles {
   std::vector<Real> sigma_eff;     // effective pressure sigma' (evolving pore pressure)
   std::vector<Real> solid_frac;    // solid volume fraction m (evolving pore pressure)
   std::vector<Real> coarse;        // coarse-grain fraction chi (evolving pore pressure; 0 without segregation)
+  // numerics.rheology_update: lagged: the mu_eff and lambda of the last evaluation, which the
+  // next force pass takes (state: a restart goes on with them)
+  std::vector<Real> mu_lag;
+  std::vector<Real> lambda_lag;
 
   // ---- derived every step -------------------------------------------------------
   std::vector<Real> p;                // pressure, Tait EOS (1.4)
@@ -119,6 +124,8 @@ struct Particles {
     sigma_eff.push_back(0);
     solid_frac.push_back(0);
     coarse.push_back(0);
+    mu_lag.push_back(0);
+    lambda_lag.push_back(0);
   }
 
   // Sizes the derived fields to the particle count (new entries are zero), the optional
@@ -162,6 +169,7 @@ struct Particles {
     if (name == "at_rest") return optional.at_rest;
     if (name == "sigma_eff" || name == "solid_frac" || name == "coarse") return optional.pore;
     if (name == "initial_position" || name == "displacement") return optional.bed_reference;
+    if (name == "lagged_mu_eff" || name == "lagged_lambda") return optional.lagged_rheology;
     return true;
   }
 
@@ -192,6 +200,8 @@ struct Particles {
     f("sigma_eff", self.sigma_eff);
     f("solid_frac", self.solid_frac);
     f("coarse", self.coarse);
+    f("lagged_mu_eff", self.mu_lag);
+    f("lagged_lambda", self.lambda_lag);
   }
 
   template <class T>

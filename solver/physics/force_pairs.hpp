@@ -25,6 +25,7 @@ struct ForcePairs {
   std::vector<Real> rho, inv_rho, mass, p;
   std::vector<Real> visc_v[D];  // the velocity difference the viscous term takes (a wall's no-slip one)
   std::vector<Real> mu_sum;     // mu_i + mu_j (a wall mirrors mu_i)
+  std::vector<Real> vu[D];      // V_j (u_j - u_i), the velocity gradient's (lagged rheology)
   std::vector<Phase> phase;     // phase_j
   std::vector<std::uint8_t> same_material;  // material_j == material_i
   // computed
@@ -36,6 +37,7 @@ struct ForcePairs {
     for (int a = 0; a < D; ++a) {
       v[a].resize(m);
       visc_v[a].resize(m);
+      vu[a].resize(m);
       grad[a].resize(m);
     }
     phase.resize(m);
@@ -63,6 +65,13 @@ struct ForcePairInputs {
   Real minus_alpha_c = 0;         // -alpha c_bar (one sound speed), 0: no artificial term computed
   bool viscous_velocity = false;  // gather the velocity difference the viscous term takes
   bool morris = false;            // mu_sum and the Morris factor
+  const Real* mu_eff = nullptr;   // the viscosities the Morris factor takes (P.mu_eff, or the lagged ones)
+  // gather V_j (u_j - u_i) for the velocity gradient (the lagged rheology), with u_j as the
+  // rheology pass takes it: a moving i sees a wall's no-slip velocity, nothing of a
+  // free-slip one (free_slip_walls); a static bed particle i the true velocities
+  bool gradient = false;
+  bool mobile_i = false;
+  bool free_slip_walls = false;
   bool laminar = false;           // the laminar factor with one viscosity nu
   Real nu = 0;
 };
@@ -115,7 +124,14 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
       const bool mobile_j = moves(out.phase[k]);
       const Vec<D>& shown = mobile_j || !in.wall_velocity ? vj : P.v_wall[j];
       for (int a = 0; a < D; ++a) out.visc_v[a][k] = in.vi[a] - shown[a];
-      if (in.morris) out.mu_sum[k] = in.mu_i + (mobile_j ? P.mu_eff[j] : in.mu_i);
+      if (in.morris) out.mu_sum[k] = in.mu_i + (mobile_j ? in.mu_eff[j] : in.mu_i);
+    }
+    if (in.gradient) {
+      const bool mobile_j = moves(out.phase[k]);
+      const bool own = !in.mobile_i || mobile_j;  // else a wall or the static bed, seen by a moving i
+      const Vec<D>& uj = own || !in.wall_velocity ? vj : P.v_wall[j];
+      const Real V_j = out.mass[k] * out.inv_rho[k];
+      for (int a = 0; a < D; ++a) out.vu[a][k] = own || !in.free_slip_walls ? V_j * (uj[a] - in.vi[a]) : 0.0;
     }
   }
   // raw pointers, so that the compiler sees the arrays do not overlap and vectorises
@@ -175,6 +191,16 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
       for (std::size_t k = 0; k < n; ++k)  // terms::laminar_viscosity's factor
         viscous[k] = m[k] * 4.0 * nu * F[k] * r2[k] / ((rho_i + rho[k]) * (r2[k] + e2));
   }
+}
+
+// grad u_i = sum_j V_j (u_j - u_i) (x) grad_i W_ij over the batch, in its order: bit for bit
+// velocity_gradient's sum (physics/operators.hpp), which passes over the pairs whose
+// u_j - u_i is 0 where this adds their +-0 (a sum that starts at +0 never becomes -0)
+template <int D>
+inline void add_velocity_gradient(Real (&L)[D][D], const ForcePairs<D>& pairs, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k)
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) L[a][b] += pairs.vu[a][k] * pairs.grad[b][k];
 }
 
 // (1.1) and the density diffusion of pair k added to drho, in the force pass's order

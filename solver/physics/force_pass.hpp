@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -59,6 +60,11 @@ struct ForceSettings {
   // velocities U, whose |U|^2 Voellmy's resistance takes (physics/flow_columns.hpp)
   const FlowColumns<D>* columns = nullptr;
   const std::vector<Vec<D>>* column_velocity = nullptr;
+  // when set (numerics.rheology_update: lagged), the pass takes the last evaluation's
+  // viscosities and lambdas (P.mu_lag, P.lambda_lag) and sums each non-boundary particle's
+  // velocity gradient on its own pairs, as physics/rheology_pass.hpp does: its equivalent
+  // shear rate to P.shear_rate, its debris neighbours here, for rheology_laws_pass
+  std::vector<std::uint16_t>* debris_neighbours = nullptr;
 };
 
 namespace detail {
@@ -128,6 +134,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
   const ArtificialTerm artificial_term = num.alpha > 0 ? ArtificialTerm{std::true_type{}} : ArtificialTerm{};
   const BasalFriction& friction = set.friction;
   const bool wall_velocity = !friction.on && !P.v_wall.empty();  // walls show P.v_wall in the viscous term
+  const bool lagged = set.debris_neighbours != nullptr;
+  const std::vector<Real>& mu_eff = lagged ? P.mu_lag : P.mu_eff;
+  const std::vector<Real>& lambda = lagged ? P.lambda_lag : P.lambda;
   std::visit(
       [&](auto visc, auto artificial_flag) {
         using V = decltype(visc);
@@ -145,7 +154,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           const Material& mi = materials[P.material[i]];
           const Real c_i = mi.eos.c0();
           const Mat<D> tau_i = tensor ? P.tau[i] : Mat<D>::Zero();
-          const Real mu_i = morris || tensor ? P.mu_eff[i] : 0.0;
+          const Real mu_i = morris || tensor ? mu_eff[i] : 0.0;
           const bool diffuses = pass.diffuses(ph_i);
           std::vector<Vec<D>>* bed_force = set.bed_force;
           if (bed_force) (*bed_force)[i].setZero();
@@ -163,6 +172,10 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           ForcePairInputs<D> in = pass.of_particle(P, i, mi);
           in.wall_velocity = wall_velocity;
           in.mu_i = mu_i;
+          in.mu_eff = mu_eff.data();
+          in.gradient = lagged && ph_i != Phase::Boundary;
+          in.mobile_i = mobile_i;
+          in.free_slip_walls = friction.on;
           if constexpr (artificial)
             if (one_sound_speed && mobile_i) in.minus_alpha_c = -num.alpha * c_i;
           in.viscous_velocity = (morris || laminar) && mobile_i;
@@ -170,6 +183,18 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           in.laminar = laminar && one_viscosity && mobile_i;
           in.nu = mi.nu;
           force_pairs(P, batch, in, pairs);
+          if (in.gradient) {  // the lagged rheology's grad u (3.3) and debris neighbours (3.9)
+            Real L[D][D] = {};
+            add_velocity_gradient(L, pairs, batch.n);
+            Mat<D> grad_u;
+            for (int a = 0; a < D; ++a)
+              for (int b = 0; b < D; ++b) grad_u(a, b) = L[a][b];
+            const Mat<D> S = terms::deviatoric_strain_rate<D>(grad_u);
+            P.shear_rate[i] = terms::equivalent_shear_rate<D>(S, grad_u.trace());
+            std::uint16_t debris = 0;
+            for (std::size_t k = 0; k < batch.n; ++k) debris += pairs.phase[k] == Phase::Fluid;
+            (*set.debris_neighbours)[i] = debris;
+          }
 
           Real drho = 0;
           Vec<D> acc = Vec<D>::Zero();
@@ -226,7 +251,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           }
           if (friction.on && mobile_i && (wall.weight > 0 || bed.weight > 0)) {  // next to a wall or bed
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
-            const Real lambda_i = P.lambda.empty() ? 0.0 : P.lambda[i];  // none without a viscoplastic material
+            const Real lambda_i = lambda.empty() ? 0.0 : lambda[i];  // none without a viscoplastic material
             const Real speed2 =
                 set.columns ? (*set.column_velocity)[set.columns->of(P.x[i])].squaredNorm() : Real(-1.0);
             acc += friction.acceleration<D>(wall, vi, lambda_i, rho_i, friction.tan_phi, sigma_eff, speed2);

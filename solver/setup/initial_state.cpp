@@ -201,6 +201,7 @@ OptionalFields optional_fields(const CaseConfig& cfg) {
   f.pore = std::any_of(cfg.materials.begin(), cfg.materials.end(),
                        [](const MaterialConfig& m) { return m.pore_pressure.has_value(); });
   f.rheology = viscoplastic;  // Simulation::compute_rheology runs only then
+  f.lagged_rheology = viscoplastic && cfg.numerics.rheology_update == RheologyUpdate::Lagged;
   f.bed_reference = std::any_of(cfg.geometry.begin(), cfg.geometry.end(),
                                 [](const PrimitiveConfig& g) { return g.kind == ParticleKind::Sediment; });
   // release_time: kept where some particle has a gate's time (known once the seeds are

@@ -40,9 +40,12 @@ const RawArray& required_array(const SolverState& s, const std::string& name) {
 }
 
 // Arrays added after the format's first version, absent from older checkpoints: they
-// are 0 for every case that does not use them (the evolving pore pressure's sigma', m, chi).
+// are 0 for every case that does not use them (the evolving pore pressure's sigma', m, chi;
+// the lagged rheology's, which a run that keeps them cannot take as 0: restore_state).
+bool lagged_array(const std::string& name) { return name == "lagged_mu_eff" || name == "lagged_lambda"; }
+
 bool optional_array(const std::string& name) {
-  return name == "sigma_eff" || name == "solid_frac" || name == "coarse";
+  return name == "sigma_eff" || name == "solid_frac" || name == "coarse" || lagged_array(name);
 }
 
 }  // namespace
@@ -70,7 +73,11 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
                              "-D");
   P.visit_state([&](const char* name, auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    if (const RawArray* a = find_array(s, name)) return unraw(*a, field);
+    const RawArray* a = find_array(s, name);
+    if (a && !(lagged_array(name) && a->count == 0 && !P.x.empty())) return unraw(*a, field);
+    if (lagged_array(name) && P.keeps_state(name))
+      throw std::runtime_error("the checkpoint has no array " + std::string(name) +
+                               ": it was written by a run without numerics.rheology_update: lagged");
     if constexpr (std::is_arithmetic_v<T>)
       if (optional_array(name)) return field.assign(P.x.size(), T{0});  // an older checkpoint (x came first)
     throw std::runtime_error("the checkpoint has no array " + std::string(name));

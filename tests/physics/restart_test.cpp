@@ -81,6 +81,11 @@ TEST(Restart, BitwiseEquivalentLeapfrog) {
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.integrator=leapfrog"}, 3000);
 }
 
+TEST(Restart, BitwiseEquivalentLaggedRheology) {
+  // the checkpoint holds the lagged mu_eff and lambda the next force pass takes
+  restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.rheology_update=lagged"}, 3000);
+}
+
 TEST(Restart, BitwiseEquivalentWithTheCellWalk) {
   // no lists: the masks are rebuilt from the checkpoint's build positions
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.neighbour_search=cells"}, 3000);

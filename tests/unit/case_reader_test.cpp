@@ -61,6 +61,7 @@ TEST(CaseReader, ValidCaseAndDefaults) {
   EXPECT_DOUBLE_EQ(c.numerics.alpha, 0.01);
   EXPECT_EQ(c.numerics.diffusion, DiffusionModel::Fourtakas);
   EXPECT_EQ(c.numerics.verlet_steps, 40);
+  EXPECT_EQ(c.numerics.rheology_update, RheologyUpdate::Current);
   EXPECT_FALSE(c.domain.given);
 }
 
@@ -152,6 +153,8 @@ TEST(CaseReader, ConflictingKeys) {
   expect_error(
       with("    density: 1000\n", hbp + "    yield: {criterion: drucker_prager, phi: 30, pore_pressure_ratio: 0.5}\n"),
       R"(materials\.water\.yield\.pore_pressure_ratio: only used with criterion: mohr_coulomb)");
+  expect_error(with("dp: 0.01\n", "dp: 0.01\nnumerics: {viscosity: {model: laminar, operator: stress_tensor}, rheology_update: lagged}\n"),
+               R"(numerics\.rheology_update: lagged works with the Morris viscous operator only)");
 }
 
 // The laws a case names arrive in the config as values, their derived constants computed.
