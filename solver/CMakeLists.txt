@@ -17,6 +17,7 @@ add_library(debrisflow_core STATIC
   shapes/registry.cpp
   shapes/wall.cpp
   simulation.cpp
+  simulation_particles.cpp
   state/checkpoint_state.cpp
   state/guard.cpp
   state/output_view.cpp

@@ -64,7 +64,9 @@ void gathered_gradient_matches(const std::string& case_file, const std::vector<s
   // a flow in motion: most particles sheared, some yielded
   EXPECT_GT(sheared, compared / 2) << "of " << compared;
   EXPECT_GT(yielded, 0u);
-  if (case_file.find("bed_strip") != std::string::npos) EXPECT_GT(static_sheared, 0u) << "a static bed, sheared";
+  if (case_file.find("bed_strip") != std::string::npos) {
+    EXPECT_GT(static_sheared, 0u) << "a static bed, sheared";
+  }
 }
 
 TEST(LaggedRheology, ForcePassGradientIsTheRheologyPassOnesNoSlipWallsAndStaticBed) {
@@ -77,20 +79,10 @@ TEST(LaggedRheology, ForcePassGradientIsTheRheologyPassOnesCoulombWalls) {
   gathered_gradient_matches("cases/usgs_gate_release.yaml", {"dp=0.2"}, 2500);
 }
 
-template <int D>
-Particles<D> run_with_threads(const CaseConfig& cfg, int threads, int steps) {
-  const int before = max_threads();
-  set_threads(threads);
-  Simulation<D> sim(cfg);
-  for (int k = 0; k < steps; ++k) sim.step();
-  set_threads(before);
-  return sim.particles();
-}
-
 TEST(LaggedRheology, SameAtOneAndTwoThreadsAndItsFieldsCarried) {
   const CaseConfig cfg = test::load_case(test::source_path("cases/bed_strip_entrainment_2d.yaml"),
                                          {"materials.bed.sediment.saturation=1", "numerics.rheology_update=lagged"});
-  const Particles<2> one = run_with_threads<2>(cfg, 1, 800), two = run_with_threads<2>(cfg, 2, 800);
+  const Particles<2> one = test::run_with_threads<2>(cfg, 1, 800), two = test::run_with_threads<2>(cfg, 2, 800);
   ASSERT_EQ(one.mu_lag.size(), one.size());
   int fields = 0;
   one.visit_state([&](const char* name, const auto& field) {

@@ -1,6 +1,7 @@
 // Running simulations inside tests.
 #pragma once
 
+#include "core/parallel.hpp"
 #include "simulation.hpp"
 #include "test_support.hpp"
 
@@ -19,6 +20,17 @@ void run_until(Simulation<D>& sim, Real t_end, Fn&& each) {
     sim.step();
     each(sim);
   }
+}
+
+// The particles after `steps` steps of the case at this many OpenMP threads.
+template <int D>
+Particles<D> run_with_threads(const CaseConfig& cfg, int threads, int steps) {
+  const int before = max_threads();
+  set_threads(threads);
+  Simulation<D> sim(cfg);
+  for (int k = 0; k < steps; ++k) sim.step();
+  set_threads(before);
+  return sim.particles();
 }
 
 }  // namespace df::test

@@ -10,16 +10,6 @@
 namespace df {
 namespace {
 
-template <int D>
-Particles<D> run_with_threads(const CaseConfig& cfg, int threads, int steps) {
-  const int before = max_threads();
-  set_threads(threads);
-  Simulation<D> sim(cfg);
-  for (int k = 0; k < steps; ++k) sim.step();
-  set_threads(before);
-  return sim.particles();
-}
-
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
@@ -46,16 +36,17 @@ void expect_same_state(const Particles<D>& one, const Particles<D>& two, const c
 
 template <int D>
 void expect_identical(const CaseConfig& cfg, int steps) {
-  expect_same_state<D>(run_with_threads<D>(cfg, 1, steps), run_with_threads<D>(cfg, 2, steps), "1 and 2 threads");
+  expect_same_state<D>(test::run_with_threads<D>(cfg, 1, steps), test::run_with_threads<D>(cfg, 2, steps),
+                       "1 and 2 threads");
 }
 
 // lists against the cell walk, at 2 threads
 template <int D>
 void expect_same_with_cells(CaseConfig cfg, int steps) {
   cfg.numerics.neighbour_search = NeighbourSearch::Lists;
-  const Particles<D> lists = run_with_threads<D>(cfg, 2, steps);
+  const Particles<D> lists = test::run_with_threads<D>(cfg, 2, steps);
   cfg.numerics.neighbour_search = NeighbourSearch::Cells;
-  expect_same_state<D>(lists, run_with_threads<D>(cfg, 2, steps), "the lists and the cell walk");
+  expect_same_state<D>(lists, test::run_with_threads<D>(cfg, 2, steps), "the lists and the cell walk");
 }
 
 TEST(ThreadDeterminism, DamBreak2D) {
