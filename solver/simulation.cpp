@@ -197,7 +197,7 @@ template <int D>
 void Simulation<D>::compute_forces() {
   ForceSettings<D> set{&cfg_.numerics, viscoplastic_, eta2_, friction_};
   if (lagged_rheology_) {
-    debris_neighbours_.assign(P_.size(), 0);
+    debris_neighbours_.resize(P_.size());  // written for every active particle, the only ones read
     set.debris_neighbours = &debris_neighbours_;
   }
   if (stress_erosion()) {

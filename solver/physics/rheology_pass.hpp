@@ -42,6 +42,19 @@ void apply_laws(Particles<D>& P, std::size_t i, const Material& mat, const LawCo
 }
 }  // namespace detail
 
+namespace detail {
+// fn(k, material, its law context, flow law, yield law) for each material, its pair of laws
+// visited once, outside the particle loop fn runs
+template <class Fn>
+void for_each_material_laws(const std::vector<Material>& materials, Real yield_ratio, Fn&& fn) {
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    const Material& mat = materials[k];
+    const LawContext context = mat.law_context(yield_ratio);
+    std::visit([&](const auto& flow, const auto& yield) { fn(k, mat, context, flow, yield); }, mat.flow, mat.yield);
+  }
+}
+}  // namespace detail
+
 // Every non-boundary particle. Static sediment is evaluated too: its shear rate decides
 // whether it yields (section 3.1). A particle with no moving neighbour (not active) goes
 // through the same laws with zero shear rate. With `free_slip_walls` (walls.slip:
@@ -51,39 +64,35 @@ template <int D>
 void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2<D>& kernel,
                    const std::vector<Material>& materials, Real yield_ratio, bool free_slip_walls = false) {
   const bool keep_tau = !P.tau.empty();  // the stress-tensor operator's tau (3.1)
-  for (std::size_t k = 0; k < materials.size(); ++k) {
-    const Material& mat = materials[k];
-    const LawContext context = mat.law_context(yield_ratio);
-    std::visit(
-        [&](const auto& flow, const auto& yield) {
-          for_each_particle_balanced(P.size(), [&](std::size_t i) {
-            if (P.material[i] != k) return;
-            const Phase ph = P.phase[i];
-            if (ph == Phase::Boundary) {
-              if (keep_tau) P.tau[i].setZero();
-              return;
-            }
-            Mat<D> S = Mat<D>::Zero();
-            Real shear_rate = 0;
-            int debris = 0;
-            if (P.active[i]) {
-              // a moving particle sees the walls' no-slip velocity (its own at a free-slip
-              // wall); a static bed particle the true velocities, which decide whether it yields
-              const bool mobile = moves(ph);
-              const VelocityGradient<D> grad_u =
-                  velocity_gradient(i, P, nlist, kernel, [&](std::size_t j) -> const Vec<D>& {
-                    if (!mobile || moves(P.phase[j])) return P.v[j];
-                    return free_slip_walls ? P.v[i] : P.v_wall[j];
-                  });
-              S = terms::deviatoric_strain_rate<D>(grad_u.L);
-              shear_rate = terms::equivalent_shear_rate<D>(S, grad_u.L.trace());
-              debris = grad_u.fluid_neighbours;
-            }
-            detail::apply_laws(P, i, mat, context, flow, yield, shear_rate, debris, S);
-          });
-        },
-        mat.flow, mat.yield);
-  }
+  detail::for_each_material_laws(materials, yield_ratio, [&](std::size_t k, const Material& mat,
+                                                             const LawContext& context, const auto& flow,
+                                                             const auto& yield) {
+    for_each_particle_balanced(P.size(), [&](std::size_t i) {
+      if (P.material[i] != k) return;
+      const Phase ph = P.phase[i];
+      if (ph == Phase::Boundary) {
+        if (keep_tau) P.tau[i].setZero();
+        return;
+      }
+      Mat<D> S = Mat<D>::Zero();
+      Real shear_rate = 0;
+      int debris = 0;
+      if (P.active[i]) {
+        // a moving particle sees the walls' no-slip velocity (its own at a free-slip
+        // wall); a static bed particle the true velocities, which decide whether it yields
+        const bool mobile = moves(ph);
+        const VelocityGradient<D> grad_u =
+            velocity_gradient(i, P, nlist, kernel, [&](std::size_t j) -> const Vec<D>& {
+              if (!mobile || moves(P.phase[j])) return P.v[j];
+              return free_slip_walls ? P.v[i] : P.v_wall[j];
+            });
+        S = terms::deviatoric_strain_rate<D>(grad_u.L);
+        shear_rate = terms::equivalent_shear_rate<D>(S, grad_u.L.trace());
+        debris = grad_u.fluid_neighbours;
+      }
+      detail::apply_laws(P, i, mat, context, flow, yield, shear_rate, debris, S);
+    });
+  });
 }
 
 // The laws alone (numerics.rheology_update: lagged), for the shear rates the force pass
@@ -92,22 +101,18 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
 template <int D>
 void rheology_laws_pass(Particles<D>& P, const std::vector<Material>& materials, Real yield_ratio,
                         const std::vector<std::uint16_t>& debris_neighbours) {
-  for (std::size_t k = 0; k < materials.size(); ++k) {
-    const Material& mat = materials[k];
-    const LawContext context = mat.law_context(yield_ratio);
-    std::visit(
-        [&](const auto& flow, const auto& yield) {
-          for_each_particle(P.size(), [&](std::size_t i) {
-            if (P.material[i] != k || P.phase[i] == Phase::Boundary) return;
-            const bool active = P.active[i] != 0;
-            detail::apply_laws(P, i, mat, context, flow, yield, active ? P.shear_rate[i] : 0.0,
-                               active ? int{debris_neighbours[i]} : 0, Mat<D>(Mat<D>::Zero()));
-            P.mu_lag[i] = P.mu_eff[i];
-            P.lambda_lag[i] = P.lambda[i];
-          });
-        },
-        mat.flow, mat.yield);
-  }
+  detail::for_each_material_laws(materials, yield_ratio, [&](std::size_t k, const Material& mat,
+                                                             const LawContext& context, const auto& flow,
+                                                             const auto& yield) {
+    for_each_particle(P.size(), [&](std::size_t i) {
+      if (P.material[i] != k || P.phase[i] == Phase::Boundary) return;
+      const bool active = P.active[i] != 0;
+      detail::apply_laws(P, i, mat, context, flow, yield, active ? P.shear_rate[i] : 0.0,
+                         active ? int{debris_neighbours[i]} : 0, Mat<D>(Mat<D>::Zero()));
+      P.mu_lag[i] = P.mu_eff[i];
+      P.lambda_lag[i] = P.lambda[i];
+    });
+  });
 }
 
 }  // namespace df

@@ -42,10 +42,9 @@ const RawArray& required_array(const SolverState& s, const std::string& name) {
 // Arrays added after the format's first version, absent from older checkpoints: they
 // are 0 for every case that does not use them (the evolving pore pressure's sigma', m, chi;
 // the lagged rheology's, which a run that keeps them cannot take as 0: restore_state).
-bool lagged_array(const std::string& name) { return name == "lagged_mu_eff" || name == "lagged_lambda"; }
-
 bool optional_array(const std::string& name) {
-  return name == "sigma_eff" || name == "solid_frac" || name == "coarse" || lagged_array(name);
+  return name == "sigma_eff" || name == "solid_frac" || name == "coarse" || name == "lagged_mu_eff" ||
+         name == "lagged_lambda";
 }
 
 }  // namespace
@@ -73,16 +72,18 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
                              "-D");
   P.visit_state([&](const char* name, auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    const RawArray* a = find_array(s, name);
-    if (a && !(lagged_array(name) && a->count == 0 && !P.x.empty())) return unraw(*a, field);
-    if (lagged_array(name) && P.keeps_state(name))
-      throw std::runtime_error("the checkpoint has no array " + std::string(name) +
-                               ": it was written by a run without numerics.rheology_update: lagged");
+    if (const RawArray* a = find_array(s, name)) return unraw(*a, field);
     if constexpr (std::is_arithmetic_v<T>)
       if (optional_array(name)) return field.assign(P.x.size(), T{0});  // an older checkpoint (x came first)
     throw std::runtime_error("the checkpoint has no array " + std::string(name));
   });
   P.drop_unused_state();  // an older checkpoint holds every field
+  if (P.optional.lagged_rheology) {  // the lagged mu_eff cannot start from 0
+    const RawArray* a = find_array(s, "lagged_mu_eff");
+    if (!a || a->count == 0)
+      throw std::runtime_error(
+          "the checkpoint has no array lagged_mu_eff: it was written by a run without numerics.rheology_update: lagged");
+  }
   P.visit_state([&](const char* name, const auto& field) {
     if (field.size() != (P.keeps_state(name) ? P.x.size() : 0))
       throw std::runtime_error("the checkpoint's array " + std::string(name) + " has " + std::to_string(field.size()) +
