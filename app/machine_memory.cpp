@@ -61,19 +61,24 @@ void check_memory(const CaseConfig& cfg, const RunEstimate& e, std::optional<dou
     throw CaseError(head.str() + ", more than the 2^32 the solver can index; use a larger dp");
   const double rss = resident_memory();
   const double need = e.peak_bytes();
-  // what the same run needs without the Verlet lists (the same results, slower by 5-15 %)
-  double need_cells = need;
-  if (cfg.numerics.neighbour_search == NeighbourSearch::Lists) {
-    CaseConfig cells = cfg;
-    cells.numerics.neighbour_search = NeighbourSearch::Cells;
-    RunEstimate ec = estimate_run(cells);
-    ec.output = e.output;
-    ec.insitu = e.insitu;
-    need_cells = ec.peak_bytes();
-  }
+  // what the same run needs without the Verlet lists (cells: the same results, slower by
+  // 5-15 %), or without the masks either (walk: 1.5-1.7 times slower in 3-D)
+  const auto need_with = [&](NeighbourSearch search) {
+    if (static_cast<int>(search) <= static_cast<int>(cfg.numerics.neighbour_search)) return need;
+    CaseConfig other = cfg;
+    other.numerics.neighbour_search = search;
+    RunEstimate eo = estimate_run(other);
+    eo.output = e.output;
+    eo.insitu = e.insitu;
+    return eo.peak_bytes();
+  };
+  const double need_cells = need_with(NeighbourSearch::Cells), need_walk = need_with(NeighbourSearch::Walk);
   const auto cells_hint = [&](double base, double limit) {
-    return base + need_cells < limit ? ", numerics.neighbour_search: cells (about " + format_bytes(base + need_cells) + ")"
-                                     : std::string();
+    if (need_cells < need && base + need_cells < limit)
+      return ", numerics.neighbour_search: cells (about " + format_bytes(base + need_cells) + ")";
+    if (need_walk < need && base + need_walk < limit)
+      return ", numerics.neighbour_search: walk (about " + format_bytes(base + need_walk) + ")";
+    return std::string();
   };
   if (max_memory) {
     if (rss + need > *max_memory)

@@ -1,7 +1,8 @@
 // debrisflow-bench CASE [--threads N] [--steps S] [--set key=value ...]
 // Builds the case, runs S steps (after one warm-up step) and prints one line:
 // particles (fluid + boundary), steps, wall time, particle-steps per second,
-// microseconds per particle-step, peak memory and bytes per particle. No output is
+// microseconds per particle-step, peak memory and bytes per particle (and the set-up's
+// peak alone, before the first step). No output is
 // written; the set-up is not timed.
 #include "app_settings.hpp"
 #include "core/parallel.hpp"
@@ -45,20 +46,22 @@ int main(int argc, char** argv) {
     if (threads > 0) df::set_threads(threads);
     const df::CaseConfig cfg = df::app::read_run_case_file(file, overrides).cfg;  // output: is the app's
     auto solver = df::make_solver(cfg);
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const double setup_peak = static_cast<double>(ru.ru_maxrss) * 1024.0;  // the set-up's high-water mark
     solver->step();  // warm-up: first touch of every array
     const auto t0 = std::chrono::steady_clock::now();
     for (long s = 0; s < steps; ++s) solver->step();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     const double peak = static_cast<double>(ru.ru_maxrss) * 1024.0;
     const double n = static_cast<double>(solver->particle_count());
     const double ps = n * static_cast<double>(steps) / wall;
     std::printf(
         "%-20s %dD dp=%-8g threads=%d particles=%-8.0f steps=%-5ld wall=%7.2fs  %6.3f Mparticle-steps/s  "
-        "%7.3f us/particle-step  peak=%7.1f MiB  %5.0f B/particle\n",
+        "%7.3f us/particle-step  peak=%7.1f MiB  %5.0f B/particle  set-up=%5.0f B/particle\n",
         cfg.name.c_str(), cfg.dimension, cfg.dp, df::max_threads(), n, steps, wall, ps / 1e6, 1e6 / ps,
-        peak / (1024.0 * 1024.0), peak / n);
+        peak / (1024.0 * 1024.0), peak / n, setup_peak / n);
   } catch (const df::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

@@ -106,7 +106,8 @@ struct NumericsConfig {
   int verlet_steps = 40;
   RheologyUpdate rheology_update = RheologyUpdate::Current;
   Real neighbour_skin = 0.15;  // Verlet-list skin, as a fraction of the support 2h
-  NeighbourSearch neighbour_search = NeighbourSearch::Lists;  // lists, or cells (no lists held)
+  NeighbourSearch neighbour_search = NeighbourSearch::Lists;  // lists, cells or walk (no lists held)
+  int cell_subdivision = 1;  // cell_size: full (1: support + skin wide) or half (2; walk's default)
   Real dt_max = 0;             // 0 = no upper bound on the time step
   Real dt_fixed = 0;           // > 0: this time step, whatever the stability limits say
 };

@@ -127,7 +127,10 @@ void read_numerics(YamlMap& root, CaseConfig& c) {
     n.fail("rheology_update", "lagged works with the Morris viscous operator only (viscosity.operator: morris)");
   nc.neighbour_skin = n.real("neighbour_skin", 0.15, Range::between(0, 1));
   nc.neighbour_search = n.choice<NeighbourSearch>(
-      "neighbour_search", {{"lists", NeighbourSearch::Lists}, {"cells", NeighbourSearch::Cells}}, NeighbourSearch::Lists);
+      "neighbour_search", {{"lists", NeighbourSearch::Lists}, {"cells", NeighbourSearch::Cells}, {"walk", NeighbourSearch::Walk}},
+      NeighbourSearch::Lists);
+  nc.cell_subdivision = n.choice<int>("cell_size", {{"full", 1}, {"half", 2}},
+                                      nc.neighbour_search == NeighbourSearch::Walk ? 2 : 1);
   nc.dt_max = n.real("dt_max", 0.0, Range::non_negative());
   nc.dt_fixed = n.real("dt_fixed", 0.0, Range::non_negative());
   n.finish();

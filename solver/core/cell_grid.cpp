@@ -10,19 +10,21 @@
 namespace df {
 
 template <int D>
-CellGrid<D>::CellGrid(const Domain<D>& domain, Real support)
-    : domain_(domain), support_(support), support2_(support * support) {
+CellGrid<D>::CellGrid(const Domain<D>& domain, Real support, int subdivision)
+    : domain_(domain), support_(support), support2_(support * support), k_(subdivision) {
   static const char* axis_name[] = {"x", "y", "z"};
+  if (k_ != 1 && k_ != 2) throw std::invalid_argument("cell subdivision must be 1 or 2");
   std::size_t total = 1;
   for (int a = 0; a < D; ++a) {
     const Real L = domain.hi[a] - domain.lo[a];
     if (!(L > 0)) throw std::invalid_argument("domain has zero or negative extent along an axis");
-    int n = static_cast<int>(std::floor(L / support));
+    int n = static_cast<int>(std::floor(L * k_ / support));
     if (n < 1) n = 1;
-    if (domain.periodic[a] && n < 3) {
+    if (domain.periodic[a] && n < 2 * k_ + 1) {
       std::ostringstream msg;
-      msg << "periodic axis " << (D == 2 && a == 1 ? "z" : axis_name[a]) << " of length " << L
-          << " m is shorter than three kernel supports (3 x " << support << " m)";
+      msg << "periodic axis " << (D == 2 && a == 1 ? "z" : axis_name[a]) << " of length " << L << " m is shorter than "
+          << (k_ == 1 ? "three" : "two and a half") << " kernel supports (" << (k_ == 1 ? "3" : "2.5") << " x " << support
+          << " m)";
       throw std::invalid_argument(msg.str());
     }
     n_[a] = n;

@@ -1,7 +1,9 @@
 // Cell-linked-list neighbour search.
 //
-// Cells are at least one search radius wide, so the neighbours of a particle lie in its
-// own cell and the 3^D - 1 around it. Particles are kept sorted by cell (the solver
+// Cells are at least a search radius wide (`subdivision` 1), or half of it (2), so the
+// neighbours of a particle lie in its own cell and the (2k + 1)^D - 1 around it (k the
+// subdivision): with half cells the walk covers 2.5 radii along each axis instead of 3,
+// (2.5/3)^3 = 0.58 of the particles in 3-D. Particles are kept sorted by cell (the solver
 // permutes every state array by `sort_order`), cells ordered along a Morton (Z-order)
 // curve so that particles close in space are close in memory, which matters for large
 // 3-D runs. A cell is a contiguous index range. Each particle visits its neighbours in a
@@ -21,11 +23,13 @@ namespace df {
 template <int D>
 class CellGrid {
  public:
-  // Throws std::invalid_argument if a periodic axis is shorter than three supports.
-  CellGrid(const Domain<D>& domain, Real support);
+  // Throws std::invalid_argument if a periodic axis holds fewer than 2k + 1 cells (three
+  // supports, or two and a half with half cells).
+  CellGrid(const Domain<D>& domain, Real support, int subdivision = 1);
 
   const Domain<D>& domain() const { return domain_; }
   Real support() const { return support_; }
+  int subdivision() const { return k_; }
   const std::array<int, D>& cells() const { return n_; }
   std::size_t cell_count() const { return rank_.size(); }
 
@@ -40,9 +44,19 @@ class CellGrid {
 
   // fn(begin, end, shift) for the index range of each cell around cell ci (ci's own
   // included), empty cells too, with the periodic image shift to add to a position in ci:
-  // the one walk over the 3^D cells, which for_each_neighbour runs on.
+  // the one walk over the (2k + 1)^D cells, which for_each_neighbour runs on. Rows along
+  // x, the rows in lexicographic order of their offsets along y (fastest), then z.
   template <class Fn>
-  void for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const;
+  void for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const {
+    std::array<int, D> lo, hi;
+    lo.fill(-k_);
+    hi.fill(k_);
+    for_each_neighbour_range(ci, lo, hi, fn);
+  }
+  // the same walk over the offsets lo[a]..hi[a] along each axis (a part of it, in its order)
+  template <class Fn>
+  void for_each_neighbour_range(const std::array<int, D>& ci, const std::array<int, D>& lo, const std::array<int, D>& hi,
+                                Fn&& fn) const;
 
   std::array<int, D> cell_of(const Vec<D>& p) const {
     std::array<int, D> c{};
@@ -74,6 +88,7 @@ class CellGrid {
   Domain<D> domain_;
   Real support_;
   Real support2_;
+  int k_;  // cells per support along each axis: 1, or 2 (half cells)
   std::array<int, D> n_{};
   Vec<D> inv_size_;
   std::vector<std::uint32_t> rank_;        // position of each cell (linear index) on the Morton curve
@@ -84,17 +99,16 @@ class CellGrid {
 
 template <int D>
 template <class Fn>
-void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const {
-  constexpr int kRows = D == 2 ? 3 : 9;  // combinations of offsets along axes 1..D-1
-  for (int row = 0; row < kRows; ++row) {
+void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, const std::array<int, D>& lo,
+                                           const std::array<int, D>& hi, Fn&& fn) const {
+  std::array<int, D> off = lo;  // the row's offsets along axes 1..D-1 (an odometer, axis 1 fastest)
+  const Real L0 = domain_.hi[0] - domain_.lo[0];
+  for (;;) {
     std::array<int, D> c = ci;
     Vec<D> shift = Vec<D>::Zero();
     bool skip = false;
-    int rest = row;
     for (int a = 1; a < D; ++a) {
-      const int off = rest % 3 - 1;
-      rest /= 3;
-      int k = ci[a] + off;
+      int k = ci[a] + off[a];
       if (k < 0 || k >= n_[a]) {
         if (!domain_.periodic[a]) {
           skip = true;
@@ -106,20 +120,26 @@ void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn
       }
       c[a] = k;
     }
-    if (skip) continue;
-    const Real L0 = domain_.hi[0] - domain_.lo[0];
-    for (int off = -1; off <= 1; ++off) {
-      int k = ci[0] + off;
-      Vec<D> s = shift;
-      if (k < 0 || k >= n_[0]) {
-        if (!domain_.periodic[0]) continue;
-        s[0] = k < 0 ? L0 : -L0;
-        k = k < 0 ? k + n_[0] : k - n_[0];
+    if (!skip) {
+      for (int o = lo[0]; o <= hi[0]; ++o) {
+        int k = ci[0] + o;
+        Vec<D> s = shift;
+        if (k < 0 || k >= n_[0]) {
+          if (!domain_.periodic[0]) continue;
+          s[0] = k < 0 ? L0 : -L0;
+          k = k < 0 ? k + n_[0] : k - n_[0];
+        }
+        c[0] = k;
+        const std::uint32_t r = rank_[linear(c)];
+        fn(cell_start_[r], cell_start_[r + 1], s);
       }
-      c[0] = k;
-      const std::uint32_t r = rank_[linear(c)];
-      fn(cell_start_[r], cell_start_[r + 1], s);
     }
+    int a = 1;
+    for (; a < D; ++a) {
+      if (++off[a] <= hi[a]) break;
+      off[a] = lo[a];
+    }
+    if (a >= D) return;
   }
 }
 

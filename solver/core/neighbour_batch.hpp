@@ -34,6 +34,14 @@ struct NeighbourBatch {
     F.resize(m);
     W.resize(m);
   }
+  // room for `extra` entries after the n held (the plain walk, which learns its count of
+  // candidates range by range)
+  void room(std::size_t extra) {
+    if (n + extra <= j.size()) return;
+    const std::size_t keep = n;
+    start(n + extra);
+    n = keep;
+  }
   // the candidate is written in any case and kept if `near` (no branch)
   void offer(std::uint32_t jj, const Vec<D>& rr, Real rr2, bool near) {
     j[n] = jj;

@@ -1,13 +1,17 @@
-// The neighbours of each particle, found in one of two ways (NeighbourSearch):
+// The neighbours of each particle, found in one of three ways (NeighbourSearch):
 //  - lists: Verlet lists, for every particle the particles within support + skin, found
 //    through the cell grid when the list is built (4 B an entry: about 500 B a moving
 //    particle in 3-D at coefh 1);
 //  - cells: no lists; each visit walks the 3^D cells (support + skin wide) the particle
 //    was in at the build, over the particles sorted then, and tests the distance now of
 //    those the build marked in a bit mask (one bit per particle of the walk: about 220 B
-//    a moving particle in 3-D), with each cell's walk kept as a few index ranges.
-// Both stay valid while no particle has moved half the skin since the build (no pair can
-// then have come from beyond support + skin to within the support), and both visit the
+//    a moving particle in 3-D), with each cell's walk kept as a few index ranges;
+//  - walk: the same walk with nothing held but a byte a particle: each visit walks the
+//    grid's cells around the particle's cell at the build (half cells by default:
+//    core/cell_grid.hpp) and tests the distance now of every particle there, leaving out
+//    i itself and a pair of walls as the build would have.
+// All stay valid while no particle has moved half the skin since the build (no pair can
+// then have come from beyond support + skin to within the support), and all visit the
 // same neighbours in the same order (the lists are the cell walk at the build, filtered
 // by distance), so results are bitwise the same whichever is used. Between builds the
 // particle order is fixed, so each particle always visits its neighbours in that order.
@@ -33,10 +37,10 @@ class NeighbourList {
         support2_(support * support),
         skin_(skin),
         periodic_(domain.any_periodic()),
-        cells_(search == NeighbourSearch::Cells) {}
+        search_(search) {}
 
   Real skin() const { return skin_; }
-  NeighbourSearch search() const { return cells_ ? NeighbourSearch::Cells : NeighbourSearch::Lists; }
+  NeighbourSearch search() const { return search_; }
   std::size_t entries() const {
     std::size_t total = 0;
     for (const auto& b : blocks_) total += b.size();
@@ -58,7 +62,8 @@ class NeighbourList {
   // True if pred(j) holds for some listed j (within support + skin; no distance test).
   template <class Pred>
   bool any_listed(std::size_t i, Pred&& pred) const {
-    if (cells_) return any_in_cells(i, pred);
+    if (search_ == NeighbourSearch::Walk) return any_in_walk(i, pred);
+    if (search_ == NeighbourSearch::Cells) return any_in_cells(i, pred);
     const std::uint32_t* list = blocks_[i >> kBlockBits].data();
     for (std::uint32_t k = begin(i), end = offset_[i]; k < end; ++k)
       if (pred(static_cast<std::size_t>(list[k]))) return true;
@@ -68,7 +73,13 @@ class NeighbourList {
   // fn(j, r_ij, r2) for every listed j with |r_ij| < support (nearest image).
   template <class Fn>
   [[gnu::flatten]] void for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
-    if (cells_) {
+    if (search_ == NeighbourSearch::Walk) {
+      for_each_candidate(i, x, [&](std::uint32_t j, const Vec<D>& r, Real r2, bool near) {
+        if (near) fn(static_cast<std::size_t>(j), r, r2);
+      });
+      return;
+    }
+    if (search_ == NeighbourSearch::Cells) {
       walk_cells(i, x, fn);
       return;
     }
@@ -87,7 +98,11 @@ class NeighbourList {
       const bool near = distance(xi, j, x, r, r2);
       b.offer(j, r, r2, near);
     };
-    if (cells_) {
+    if (search_ == NeighbourSearch::Walk) {
+      gather_walk(i, x, b);
+      return;
+    }
+    if (search_ == NeighbourSearch::Cells) {
       b.start(64 * std::size_t{mask_begin_[i + 1] - mask_begin_[i]});  // at most a bit a candidate
       for_each_marked(i, [&](std::uint32_t j) {
         offer(j);
@@ -147,6 +162,113 @@ class NeighbourList {
     return false;
   }
 
+  // walk: fn(j, r_ij, r2, near) for every particle j of i's walk (the cells around i's cell
+  // at the build, particles by index), near if j is
+  // within the support of xi now and is neither i nor, for a wall i, a wall: the marked
+  // candidates of the mask, which the walk offers with the others; nothing for a wall
+  // among walls. The grid is the one of the build, unchanged since (Simulation sorts and
+  // builds together).
+  template <class Fn>
+  void for_each_candidate(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
+    const std::uint8_t ki = kind_[i];
+    if (!(ki & kWalks)) return;
+    const Vec<D> xi = x[i];
+    const std::uint32_t self = static_cast<std::uint32_t>(i);
+    const std::uint8_t* kind = kind_.data();
+    const bool wall_i = ki & kWall;
+    walk_of(i, [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) {
+      if (wall_i && others_[e] == others_[b]) return;  // walls only: nothing for a wall
+      for (std::uint32_t j = b; j < e; ++j) {
+        Vec<D> r;
+        Real r2;
+        const bool near = distance(xi, j, x, r, r2);
+        fn(j, r, r2, near & (j != self) & !(wall_i & ((kind[j] & kWall) != 0)));
+      }
+    });
+  }
+
+  // walk: the neighbours into b in two loops: the indices of those near, without a branch
+  // (most of the walk is out of reach, so a branch would be mispredicted often), then
+  // their r and r2, computed again by the same test (the same bits)
+  void gather_walk(std::size_t i, const std::vector<Vec<D>>& x, NeighbourBatch<D>& b) const {
+    b.start(0);
+    const std::uint8_t ki = kind_[i];
+    if (!(ki & kWalks)) return;
+    const Vec<D> xi = x[i];
+    const std::uint32_t self = static_cast<std::uint32_t>(i);
+    const std::uint8_t* kind = kind_.data();
+    const bool wall_i = ki & kWall;
+    walk_of(i, [&](std::uint32_t first, std::uint32_t end, const Vec<D>&) {
+      if (wall_i && others_[end] == others_[first]) return;  // walls only: nothing for a wall
+      b.room(end - first);
+      std::uint32_t* out = b.j.data();
+      std::size_t n = b.n;
+      for (std::uint32_t j = first; j < end; ++j) {
+        Vec<D> r;
+        Real r2;
+        const bool near = distance(xi, j, x, r, r2);
+        out[n] = j;
+        n += near & (j != self) & !(wall_i & ((kind[j] & kWall) != 0));
+      }
+      b.n = n;
+    });
+    for (std::size_t k = 0; k < b.n; ++k) {
+      Vec<D> r;
+      distance(xi, b.j[k], x, r, b.r2[k]);
+      for (int a = 0; a < D; ++a) b.r[a][k] = r[a];
+    }
+  }
+
+  // walk: pred(j) for the particles a list would hold (within support + skin at the build,
+  // with the build's periodic shift: the same test, bit for bit); stops once it is true
+  template <class Pred>
+  bool any_in_walk(std::size_t i, Pred& pred) const {
+    const std::uint8_t ki = kind_[i];
+    if (!(ki & kWalks)) return false;
+    bool found = false;
+    walk_of(i, [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
+      if (found || ((ki & kWall) && others_[e] == others_[b])) return;  // a wall lists no wall
+      const Vec<D> xi = x_ref_[i] + shift;
+      for (std::uint32_t j = b; j < e && !found; ++j) {
+        if (j == i || ((ki & kWall) && (kind_[j] & kWall))) continue;
+        found = pred(static_cast<std::size_t>(j)) && (xi - x_ref_[j]).squaredNorm() < reach2_;
+      }
+    });
+    return found;
+  }
+
+  // walk: the grid's ranges of i's walk at the build, fn(begin, end, shift). Consecutive
+  // particles share a cell, so each thread keeps the last cell's walk (its non-empty
+  // ranges, merged where one ends where the next begins with the same shift), keyed by
+  // the build (a number no other build of any list has had) and the cell.
+  template <class Fn>
+  void walk_of(std::size_t i, Fn&& fn) const {
+    struct Range {
+      std::uint32_t begin, end;
+      Vec<D> shift;
+    };
+    struct Cache {
+      std::uint64_t build = 0;
+      std::array<int, D> cell{};
+      std::vector<Range> ranges;
+    };
+    thread_local Cache cache;
+    const std::array<int, D> c = grid_->cell_of(x_ref_[i]);
+    if (cache.build != build_id_ || cache.cell != c) {
+      cache.build = build_id_;
+      cache.cell = c;
+      cache.ranges.clear();
+      grid_->for_each_neighbour_range(c, [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
+        if (e == b) return;
+        if (!cache.ranges.empty() && cache.ranges.back().end == b && cache.ranges.back().shift == shift)
+          cache.ranges.back().end = e;
+        else
+          cache.ranges.push_back({b, e, shift});
+      });
+    }
+    for (const Range& r : cache.ranges) fn(r.begin, r.end, r.shift);
+  }
+
   // cells: the list build's walk at the build's cells, over the marked candidates, each
   // tested against the positions now
   template <class Fn>
@@ -189,12 +311,18 @@ class NeighbourList {
   Real support2_;
   Real skin_;
   bool periodic_;
-  bool cells_;                                   // NeighbourSearch::Cells
+  NeighbourSearch search_;
+  static constexpr std::uint8_t kWalks = 1, kWall = 2;  // kind_'s bits
+  Real reach2_ = 0;                              // (support + skin)^2, the build's reach
   std::vector<std::uint32_t> mask_begin_;        // cells: size n + 1, each particle's first word in masks_
   std::vector<std::uint64_t> masks_;             // cells: one bit per candidate of each particle's walk
   std::vector<std::uint32_t> cell_slot_;         // cells: each particle's cell, among the occupied ones
   std::vector<std::uint32_t> range_begin_;       // cells: each occupied cell's first entry in ranges_
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // cells: its walk, [begin, end) ranges merged
+  const CellGrid<D>* grid_ = nullptr;            // walk: the grid of the last build
+  std::uint64_t build_id_ = 0;                   // walk: the last build's number among all builds
+  std::vector<std::uint8_t> kind_;               // walk: kWalks (not a wall among walls), kWall
+  std::vector<std::uint32_t> others_;            // walk: non-wall particles among the first k, size n + 1
   std::vector<std::uint32_t> offset_;               // size n: end of each list in its block
   std::vector<std::vector<std::uint32_t>> blocks_;  // the lists, block by block
   std::vector<Vec<D>> x_ref_;  // positions at the last build

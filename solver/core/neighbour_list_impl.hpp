@@ -5,6 +5,7 @@
 #include "core/parallel.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace df {
 
@@ -30,7 +31,20 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
   };
   x_ref_ = x;
   ++builds_;
-  if (cells_) {  // no lists: a bit for each particle of the walk that a list would hold
+  if (search_ == NeighbourSearch::Walk) {  // nothing but a byte a particle: each visit walks the grid
+    static std::atomic<std::uint64_t> builds_of_all{0};
+    grid_ = &grid;
+    build_id_ = ++builds_of_all;
+    reach2_ = grid.support() * grid.support();
+    kind_.resize(n);
+    for_each_particle(n, [&](std::size_t i) {
+      const bool wall_i = wall(i);
+      kind_[i] = static_cast<std::uint8_t>((wall_i ? kWall : 0) | (!wall_i || !only_walls_around(i) ? kWalks : 0));
+    });
+    others_.swap(others);  // a wall's visit skips the cells that hold only walls
+    return;
+  }
+  if (search_ == NeighbourSearch::Cells) {  // no lists: a bit for each particle of the walk that a list would hold
     // the occupied cells (the particles are sorted by cell) and the walk of each, its
     // ranges merged where one ends where the next begins (the same particles in the same
     // order), empty ones dropped

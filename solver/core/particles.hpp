@@ -106,7 +106,8 @@ struct Particles {
     f("active", active);
   }
 
-  // Appends one particle; derived fields are sized by resize_derived().
+  // Appends one particle to the state fields the run keeps (`optional`, all by default);
+  // derived fields are sized by resize_derived().
   void push_back(const Vec<D>& pos, const Vec<D>& vel, Real density, Real m, std::uint8_t mat, Phase ph) {
     id.push_back(static_cast<std::uint32_t>(id.size()));
     x.push_back(pos);
@@ -115,17 +116,30 @@ struct Particles {
     rho.push_back(density);
     rho_prev.push_back(density);
     mass.push_back(m);
-    x0.push_back(pos);
-    disp.push_back(Vec<D>::Zero());
+    if (optional.bed_reference) {
+      x0.push_back(pos);
+      disp.push_back(Vec<D>::Zero());
+    }
     material.push_back(mat);
     phase.push_back(ph);
-    at_rest.push_back(0);
-    release_time.push_back(std::numeric_limits<Real>::infinity());
-    sigma_eff.push_back(0);
-    solid_frac.push_back(0);
-    coarse.push_back(0);
-    mu_lag.push_back(0);
-    lambda_lag.push_back(0);
+    if (optional.at_rest) at_rest.push_back(0);
+    if (optional.release_time) release_time.push_back(std::numeric_limits<Real>::infinity());
+    if (optional.pore) {
+      sigma_eff.push_back(0);
+      solid_frac.push_back(0);
+      coarse.push_back(0);
+    }
+    if (optional.lagged_rheology) {
+      mu_lag.push_back(0);
+      lambda_lag.push_back(0);
+    }
+  }
+
+  // Room for n particles in the state fields the run keeps (the set-up's, made once).
+  void reserve(std::size_t n) {
+    visit_state([&](const char* name, auto& field) {
+      if (keeps_state(name)) field.reserve(n);
+    });
   }
 
   // Sizes the derived fields to the particle count (new entries are zero), the optional

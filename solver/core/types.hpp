@@ -32,8 +32,10 @@ enum class Phase : std::uint8_t {
 };
 
 // How neighbours are found (core/neighbour_list.hpp): Verlet lists, or a walk over the
-// cells at each visit (no lists held; the same neighbours in the same order).
-enum class NeighbourSearch : std::uint8_t { Lists, Cells };
+// cells at each visit (no lists held; the same neighbours in the same order), over a bit
+// mask of the candidates a list would hold (cells) or over every particle of the cells
+// (walk: nothing held per particle but a byte).
+enum class NeighbourSearch : std::uint8_t { Lists, Cells, Walk };
 
 inline constexpr bool moves(Phase p) { return p == Phase::Fluid || p == Phase::SedimentMobile; }
 inline constexpr bool is_sediment(Phase p) { return p == Phase::SedimentStatic || p == Phase::SedimentMobile; }

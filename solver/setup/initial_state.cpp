@@ -86,9 +86,9 @@ void perturb(Particles<D>& parts, const PerturbationConfig& pc, Real dp) {
 }  // namespace
 
 template <int D>
-CellGrid<D> make_cell_grid(const Domain<D>& domain, Real support, const CaseConfig& cfg) {
+CellGrid<D> make_cell_grid(const Domain<D>& domain, Real support, const CaseConfig& cfg, int subdivision) {
   try {
-    return CellGrid<D>(domain, support);
+    return CellGrid<D>(domain, support, subdivision);
   } catch (const std::invalid_argument& e) {
     throw CaseError(cfg.source + ": domain: " + e.what());
   }
@@ -131,7 +131,19 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
     st.materials.push_back(Material::from_config(mc, c0));
   }
 
+  // only the state fields the run keeps are made, each allocated once, and each region's
+  // seeds freed once its particles are made (the set-up's peak is then about the fields')
+  st.particles.optional = optional_fields(cfg);
+  std::size_t total = 0;
+  bool gates = false;
+  for (const auto& region_seeds : seeds) {
+    total += region_seeds.size();
+    for (const auto& s : region_seeds) gates = gates || s.release < std::numeric_limits<Real>::infinity();
+  }
+  st.particles.optional.release_time = gates;  // some gate
+  st.particles.reserve(total);
   std::vector<std::uint16_t> region;
+  region.reserve(total);
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     const PrimitiveConfig& prim = cfg.geometry[k];
     const Material& mat = st.materials[static_cast<std::size_t>(prim.material)];
@@ -145,16 +157,12 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
         rho = mat.eos.density(mat.eos.rho0() * g_up * s.depth);
       st.particles.push_back(to_vec<D>(s.x), vel, rho, mat.eos.rho0() * s.volume,
                              static_cast<std::uint8_t>(prim.material), ph);
-      st.particles.release_time.back() = s.release;
+      if (gates) st.particles.release_time.back() = s.release;
       region.push_back(static_cast<std::uint16_t>(k));
     }
+    std::vector<Seed>().swap(seeds[k]);
   }
-  st.particles.optional = optional_fields(cfg);
-  st.particles.optional.release_time =
-      std::any_of(st.particles.release_time.begin(), st.particles.release_time.end(),
-                  [](Real t) { return t < std::numeric_limits<Real>::infinity(); });  // some gate
   st.particles.resize_derived();
-  st.particles.drop_unused_state();
   perturb(st.particles, cfg.perturbation, dp);
 
   // Domain: as given, or the particles' bounding box grown on every side.
@@ -209,8 +217,8 @@ OptionalFields optional_fields(const CaseConfig& cfg) {
   return f;
 }
 
-template CellGrid<2> make_cell_grid<2>(const Domain<2>&, Real, const CaseConfig&);
-template CellGrid<3> make_cell_grid<3>(const Domain<3>&, Real, const CaseConfig&);
+template CellGrid<2> make_cell_grid<2>(const Domain<2>&, Real, const CaseConfig&, int);
+template CellGrid<3> make_cell_grid<3>(const Domain<3>&, Real, const CaseConfig&, int);
 template InitialState<2> build_initial_state<2>(const CaseConfig&);
 template InitialState<3> build_initial_state<3>(const CaseConfig&);
 

@@ -35,7 +35,7 @@ OptionalFields optional_fields(const CaseConfig& cfg);
 
 // A cell grid over the domain; a periodic axis too short for it is a CaseError.
 template <int D>
-CellGrid<D> make_cell_grid(const Domain<D>& domain, Real support, const CaseConfig& cfg);
+CellGrid<D> make_cell_grid(const Domain<D>& domain, Real support, const CaseConfig& cfg, int subdivision = 1);
 
 // Vec3 (case coordinates) to the solver's vector type.
 template <int D>

@@ -81,9 +81,15 @@ RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
   // cursor per particle. With neighbour_search: cells, no lists: a mask of one bit per
   // particle of the walk over the 3^D cells (support + skin wide), in 64-bit words, and
   // its offset and cell slot, for the particles with something to walk (the moving ones
-  // and the walls next to them: the share above), nothing for a wall among walls.
+  // and the walls next to them: the share above), nothing for a wall among walls. With
+  // walk, no mask either: a byte and a count of the non-walls before each particle (the
+  // grid's own arrays, per cell, are left out: a few bytes a particle, 8 times more with
+  // half cells).
   e.lists = n * (vec + 2 * sizeof(std::uint32_t));
-  if (cfg.numerics.neighbour_search == NeighbourSearch::Cells) {
+  if (cfg.numerics.neighbour_search == NeighbourSearch::Walk) {
+    e.list_entries = 0;
+    e.lists += n * (sizeof(std::uint32_t) + sizeof(std::uint8_t));
+  } else if (cfg.numerics.neighbour_search == NeighbourSearch::Cells) {
     const double walk = std::pow(3 * reach / cfg.dp, D);
     e.list_entries = 0;
     e.lists += (moving + kWallNeighbourShare * e.boundary) * std::ceil(walk / 64) * sizeof(std::uint64_t) +

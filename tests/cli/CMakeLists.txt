@@ -61,17 +61,22 @@ add_test(NAME cli.refusal_offers_the_cell_walk
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/bench/cases/dam_break_3d_bench.yaml
           "-DARGS=--set;dp=0.005;--max-memory;1G" "-DEXPECT=more than --max-memory 1 GiB; use a larger dp, numerics.neighbour_search: cells \\(about [0-9]+ MiB\\) or raise"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cells_hint -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+# over the limit with the masks too, under it with the plain walk
+add_test(NAME cli.refusal_offers_the_plain_walk
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/bench/cases/dam_break_3d_bench.yaml
+          "-DARGS=--set;dp=0.005;--max-memory;450M" "-DEXPECT=more than --max-memory 450 MiB; use a larger dp, numerics.neighbour_search: walk \\(about [0-9]+ MiB\\) or raise"
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/walk_hint -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
 add_test(NAME cli.restart_checks_memory
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_memory -P ${CMAKE_CURRENT_SOURCE_DIR}/restart_memory.cmake)
 set_tests_properties(cli.refuses_mistaken_dp cli.refuses_more_than_available cli.refuses_over_max_memory
-  cli.refusal_offers_the_cell_walk
+  cli.refusal_offers_the_cell_walk cli.refusal_offers_the_plain_walk
   cli.restart_checks_memory PROPERTIES LABELS "cli;unit")
 # The estimate against the measured peak (2-D dam break, 2-D flume over an erodible bed, 3-D dam break; a
 # few steps each, about 100k particles so that the data outweigh the program itself).
 add_test(NAME cli.memory_estimate
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DSRC=${PROJECT_SOURCE_DIR} -DTOL_PERCENT=30
-          "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_entrainment_dry.yaml|dp=0.0125|time.end=0.001;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005|numerics.neighbour_search=cells"
+          "-DRUNS=cases/dam_break_2d.yaml|dp=0.0008|time.end=0.0003;cases/usgs_entrainment_dry.yaml|dp=0.0125|time.end=0.001;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005|numerics.neighbour_search=cells;bench/cases/dam_break_3d_bench.yaml|dp=0.0165|time.end=0.0005|numerics.neighbour_search=walk"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/memory_estimate -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_estimate.cmake)
 set_tests_properties(cli.memory_estimate PROPERTIES LABELS cli PROCESSORS 2 TIMEOUT 600)
 # A viscous-limited run with the Verlet scheme ends with a warning (its leapfrog amplifies

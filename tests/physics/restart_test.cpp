@@ -91,6 +91,11 @@ TEST(Restart, BitwiseEquivalentWithTheCellWalk) {
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.neighbour_search=cells"}, 3000);
 }
 
+TEST(Restart, BitwiseEquivalentWithThePlainWalk) {
+  // no lists, no masks: the walk's cells and wall flags are rebuilt from the build positions
+  restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.neighbour_search=walk"}, 3000);
+}
+
 // A run keeps only the state fields it uses: a dam break no gate times, phase-change
 // clocks or pore pressure; the gate release its gates and pore pressure. A checkpoint of
 // the older layout, which held every field, restores into the same run, the unused

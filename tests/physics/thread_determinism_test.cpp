@@ -40,13 +40,19 @@ void expect_identical(const CaseConfig& cfg, int steps) {
                        "1 and 2 threads");
 }
 
-// lists against the cell walk, at 2 threads
+// lists against the cell walk over its masks, and, on half cells (the plain walk's
+// default), lists against the plain walk, at 2 threads
 template <int D>
 void expect_same_with_cells(CaseConfig cfg, int steps) {
   cfg.numerics.neighbour_search = NeighbourSearch::Lists;
   const Particles<D> lists = test::run_with_threads<D>(cfg, 2, steps);
   cfg.numerics.neighbour_search = NeighbourSearch::Cells;
   expect_same_state<D>(lists, test::run_with_threads<D>(cfg, 2, steps), "the lists and the cell walk");
+  cfg.numerics.cell_subdivision = 2;
+  cfg.numerics.neighbour_search = NeighbourSearch::Lists;
+  const Particles<D> half = test::run_with_threads<D>(cfg, 2, steps);
+  cfg.numerics.neighbour_search = NeighbourSearch::Walk;
+  expect_same_state<D>(half, test::run_with_threads<D>(cfg, 2, steps), "the lists and the plain walk on half cells");
 }
 
 TEST(ThreadDeterminism, DamBreak2D) {

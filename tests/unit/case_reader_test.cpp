@@ -88,6 +88,14 @@ TEST(CaseReader, OverridesFromTheCommandLine) {
   expect_error(kValid, R"(--set dp: expected key=value)", {"dp"});
   EXPECT_EQ(read_case_text(kValid, "tiny.yaml", {"numerics.neighbour_search=cells"}).numerics.neighbour_search,
             NeighbourSearch::Cells);
+  const CaseConfig walk = read_case_text(kValid, "tiny.yaml", {"numerics.neighbour_search=walk"});
+  EXPECT_EQ(walk.numerics.neighbour_search, NeighbourSearch::Walk);
+  EXPECT_EQ(walk.numerics.cell_subdivision, 2);  // the walk's half cells
+  EXPECT_EQ(read_case_text(kValid, "tiny.yaml").numerics.cell_subdivision, 1);
+  EXPECT_EQ(read_case_text(kValid, "tiny.yaml", {"numerics.neighbour_search=walk", "numerics.cell_size=full"})
+                .numerics.cell_subdivision,
+            1);
+  expect_error(kValid, R"(numerics\.cell_size.*unknown choice 'quarter')", {"numerics.cell_size=quarter"});
   EXPECT_EQ(read_case_text(kValid, "tiny.yaml").numerics.neighbour_search, NeighbourSearch::Lists);
   expect_error(kValid, R"(numerics\.neighbour_search.*unknown choice 'verlet' \(expected one of: )",
                {"numerics.neighbour_search=verlet"});
