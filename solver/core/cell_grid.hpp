@@ -15,6 +15,7 @@
 #include "core/types.hpp"
 
 #include <array>
+#include <type_traits>
 #include <cstdint>
 #include <vector>
 
@@ -57,6 +58,23 @@ class CellGrid {
   template <class Fn>
   void for_each_neighbour_range(const std::array<int, D>& ci, const std::array<int, D>& lo, const std::array<int, D>& hi,
                                 Fn&& fn) const;
+
+  // gap2[a][o + k]: the square of the distance along axis a from p (in cell ci) to the
+  // nearest face of the cell at offset o, o in -k..k (0 for o = 0): a cell of the walk
+  // whose sum over the axes is a support squared or more holds no particle within the
+  // support of p (one clamped into an edge cell from outside is only further away)
+  void face_gaps(const Vec<D>& p, const std::array<int, D>& ci, std::array<std::array<Real, 5>, D>& gap2) const {
+    for (int a = 0; a < D; ++a) {
+      const Real w = 1 / inv_size_[a];
+      Real f = (p[a] - domain_.lo[a]) * inv_size_[a] - ci[static_cast<std::size_t>(a)];  // place in the cell, 0..1
+      f = f < 0 ? 0 : (f > 1 ? 1 : f);
+      auto& g = gap2[static_cast<std::size_t>(a)];
+      for (int o = -k_; o <= k_; ++o) {
+        const Real gap = o > 0 ? (o - f) * w : (o < 0 ? (f - o - 1) * w : 0);
+        g[static_cast<std::size_t>(o + k_)] = gap * gap;
+      }
+    }
+  }
 
   std::array<int, D> cell_of(const Vec<D>& p) const {
     std::array<int, D> c{};
@@ -131,7 +149,13 @@ void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, const s
         }
         c[0] = k;
         const std::uint32_t r = rank_[linear(c)];
-        fn(cell_start_[r], cell_start_[r + 1], s);
+        if constexpr (std::is_invocable_v<Fn&, std::uint32_t, std::uint32_t, const Vec<D>&>) {
+          fn(cell_start_[r], cell_start_[r + 1], s);
+        } else {  // fn(begin, end, shift, offsets): the cell's offsets from ci too
+          std::array<int, D> offsets = off;
+          offsets[0] = o;
+          fn(cell_start_[r], cell_start_[r + 1], s, offsets);
+        }
       }
     }
     int a = 1;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "core/cell_grid.hpp"
+#include "core/cell_walk.hpp"
 #include "core/domain.hpp"
 #include "core/neighbour_batch.hpp"
 #include "core/types.hpp"
@@ -203,12 +204,22 @@ class NeighbourList {
       b.room(end - first);
       std::uint32_t* out = b.j.data();
       std::size_t n = b.n;
-      for (std::uint32_t j = first; j < end; ++j) {
-        Vec<D> r;
-        Real r2;
-        const bool near = distance(xi, j, x, r, r2);
-        out[n] = j;
-        n += near & (j != self) & !(wall_i & ((kind[j] & kWall) != 0));
+      if (wall_i) {
+        for (std::uint32_t j = first; j < end; ++j) {
+          Vec<D> r;
+          Real r2;
+          const bool near = distance(xi, j, x, r, r2);
+          out[n] = j;
+          n += near & (j != self) & ((kind[j] & kWall) == 0);
+        }
+      } else {  // the kinds are not read
+        for (std::uint32_t j = first; j < end; ++j) {
+          Vec<D> r;
+          Real r2;
+          const bool near = distance(xi, j, x, r, r2);
+          out[n] = j;
+          n += near & (j != self);
+        }
       }
       b.n = n;
     });
@@ -237,36 +248,10 @@ class NeighbourList {
     return found;
   }
 
-  // walk: the grid's ranges of i's walk at the build, fn(begin, end, shift). Consecutive
-  // particles share a cell, so each thread keeps the last cell's walk (its non-empty
-  // ranges, merged where one ends where the next begins with the same shift), keyed by
-  // the build (a number no other build of any list has had) and the cell.
+  // walk: the grid's ranges of i's walk at the build (core/cell_walk.hpp)
   template <class Fn>
   void walk_of(std::size_t i, Fn&& fn) const {
-    struct Range {
-      std::uint32_t begin, end;
-      Vec<D> shift;
-    };
-    struct Cache {
-      std::uint64_t build = 0;
-      std::array<int, D> cell{};
-      std::vector<Range> ranges;
-    };
-    thread_local Cache cache;
-    const std::array<int, D> c = grid_->cell_of(x_ref_[i]);
-    if (cache.build != build_id_ || cache.cell != c) {
-      cache.build = build_id_;
-      cache.cell = c;
-      cache.ranges.clear();
-      grid_->for_each_neighbour_range(c, [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
-        if (e == b) return;
-        if (!cache.ranges.empty() && cache.ranges.back().end == b && cache.ranges.back().shift == shift)
-          cache.ranges.back().end = e;
-        else
-          cache.ranges.push_back({b, e, shift});
-      });
-    }
-    for (const Range& r : cache.ranges) fn(r.begin, r.end, r.shift);
+    cell_walk(*grid_, build_id_, x_ref_[i], reach2_, fn);
   }
 
   // cells: the list build's walk at the build's cells, over the marked candidates, each
