@@ -17,8 +17,9 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 echo "build: $build, $repeats repeats each, median shown"
 # case:dp:steps[:symplectic|cells] -- dp chosen for about 10k, 40k, 160k particles (2-D) and
 # 50k, 200k, 1M (3-D), fluid + boundary; the dam breaks use Verlet unless the spec says
-# symplectic (the multi-phase cases are symplectic in their files); "cells" runs the case
-# with numerics.neighbour_search: cells (no Verlet lists: the memory without them)
+# symplectic (the multi-phase cases are symplectic in their files); "cells" and "walk" run
+# the case with numerics.neighbour_search: cells (no Verlet lists) or walk (no lists and no
+# masks, on half cells): the memory without them
 sym=("dam_break_2d_bench:0.00222:200:symplectic" "dam_break_3d_bench:0.0165:50:symplectic"
      "multiphase_2d_bench:0.00235:200" "multiphase_3d_bench:0.0172:50")
 runs=(
@@ -26,6 +27,7 @@ runs=(
   "dam_break_3d_bench:0.0165:100" "dam_break_3d_bench:0.0093:60" "dam_break_3d_bench:0.005:20"
   "${sym[@]}" "usgs_gate_release_3d:0.1:200"
   "dam_break_3d_bench:0.0165:100:cells" "dam_break_3d_bench:0.005:20:cells" "multiphase_3d_bench:0.0172:50:cells"
+  "dam_break_3d_bench:0.0165:100:walk" "dam_break_3d_bench:0.005:20:walk"
 )
 if [ "${QUICK:-0}" = 1 ]; then
   runs=("dam_break_2d_bench:0.0047:400" "dam_break_2d_bench:0.00222:400" "dam_break_3d_bench:0.0165:100" "${sym[@]}"
@@ -36,8 +38,8 @@ for r in $(seq "$repeats"); do
   for spec in "${runs[@]}"; do
     IFS=: read -r name dp steps scheme <<<"$spec"
     case_file="bench/cases/$name.yaml" extra=()
-    if [ "$scheme" = cells ]; then
-      extra=(--set numerics.neighbour_search=cells)
+    if [ "$scheme" = cells ] || [ "$scheme" = walk ]; then
+      extra=(--set numerics.neighbour_search="$scheme")
     elif [ -n "$scheme" ]; then
       extra=(--set numerics.integrator="$scheme")
     fi
@@ -58,6 +60,7 @@ for line in open(sys.argv[1]):
     scheme, name = line.split()[:2]
     name += ' (symplectic)' if scheme == 'scheme=symplectic' or name.startswith('multiphase') else ''
     name += ' (cells)' if scheme == 'scheme=cells' else ''
+    name += ' (walk)' if scheme == 'scheme=walk' else ''
     key = (name, f['dp'], f['threads'])
     rate = float(re.search(r'([0-9.]+) Mparticle-steps/s', line).group(1))
     peak = float(re.search(r'peak=\s*([0-9.]+) MiB', line).group(1))
