@@ -80,5 +80,10 @@ TEST(DamBreak, SurgeFrontAgainstKoshizukaOkaLeapfrog) {
   surge_front_against_koshizuka_oka({"numerics.integrator=leapfrog"});
 }
 
+// the plain walk on half cells (another sort order, so another round-off), the same tolerances
+TEST(DamBreak, SurgeFrontAgainstKoshizukaOkaPlainWalk) {
+  surge_front_against_koshizuka_oka({"numerics.neighbour_search=walk"});
+}
+
 }  // namespace
 }  // namespace df
