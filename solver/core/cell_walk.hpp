@@ -1,6 +1,7 @@
 // The cells a particle at p visits in the plain walk (NeighbourSearch::Walk): the grid's
 // walk around p's cell, less the cells whose nearest face is a reach or more from p
-// (CellGrid::face_gaps: they hold nothing within the reach), in the walk's order.
+// (CellGrid::face_gaps: they hold nothing within the reach), in the walk's order, as
+// ranges of particles (consecutive cells merged).
 // Consecutive particles share a cell, so each thread keeps the last cell's non-empty
 // cells, keyed by the build (a number no other build has had) and the cell.
 #pragma once
@@ -46,11 +47,23 @@ void cell_walk(const CellGrid<D>& grid, std::uint64_t build, const Vec<D>& p, Re
   std::array<std::array<Real, 5>, D> gap2;
   grid.face_gaps(p, c, gap2);
   const Real beyond = reach2 * (1 + 1e-9);  // the round-off of the faces
+  // the cells kept, a range where one ends where the next begins with the same shift
+  std::uint32_t begin = 0, end = 0;
+  const Vec<D>* shift = nullptr;
   for (const Cell& cell : cache.cells) {
     Real g = 0;
     for (int a = 0; a < D; ++a) g += gap2[static_cast<std::size_t>(a)][cell.at[static_cast<std::size_t>(a)]];
-    if (g < beyond) fn(cell.begin, cell.end, cell.shift);
+    if (!(g < beyond)) continue;
+    if (shift && cell.begin == end && cell.shift == *shift) {
+      end = cell.end;
+      continue;
+    }
+    if (shift) fn(begin, end, *shift);
+    begin = cell.begin;
+    end = cell.end;
+    shift = &cell.shift;
   }
+  if (shift) fn(begin, end, *shift);
 }
 
 }  // namespace df

@@ -2,10 +2,10 @@
 //  - lists: Verlet lists, for every particle the particles within support + skin, found
 //    through the cell grid when the list is built (4 B an entry: about 500 B a moving
 //    particle in 3-D at coefh 1);
-//  - cells: no lists; each visit walks the 3^D cells (support + skin wide) the particle
-//    was in at the build, over the particles sorted then, and tests the distance now of
-//    those the build marked in a bit mask (one bit per particle of the walk: about 220 B
-//    a moving particle in 3-D), with each cell's walk kept as a few index ranges;
+//  - cells: no lists; each visit walks the cells around the cell the particle was in at
+//    the build (core/cell_walk.hpp), over the particles sorted then, and tests the
+//    distance now of those the build marked in a bit mask (one bit per particle of the
+//    walk: about 220 B a moving particle in 3-D on full cells, about half on half cells);
 //  - walk: the same walk with nothing held but a byte a particle: each visit walks the
 //    grid's cells around the particle's cell at the build (half cells by default:
 //    core/cell_grid.hpp) and tests the distance now of every particle there, leaving out
@@ -136,17 +136,17 @@ class NeighbourList {
   }
 
   // cells: fn(j) for every candidate j whose bit is set in i's mask, in the walk's order
-  // (the 3^D cells of i's cell at the build, particles by index); stops once fn returns
-  // true. A candidate is a bit: the q-th particle of the walk is bit q of i's mask.
+  // (walk_of: the cells around i's cell at the build, particles by index); stops once fn
+  // returns true. A candidate is a bit: the q-th particle of the walk is bit q of i's mask.
   template <class Fn>
   bool for_each_marked(std::size_t i, Fn&& fn) const {
     const std::uint64_t* mask = masks_.data() + mask_begin_[i];
     if (mask_begin_[i + 1] == mask_begin_[i]) return false;  // a wall among walls: nothing
-    const std::uint32_t slot = cell_slot_[i];
     std::uint32_t q = 0;  // bit of the range's first particle
-    for (std::uint32_t k = range_begin_[slot], kend = range_begin_[slot + 1]; k < kend; ++k) {
-      const std::uint32_t b = ranges_[k].first, len = ranges_[k].second - b;
-      for (std::uint32_t t = 0; t < len;) {
+    bool stop = false;
+    walk_of(i, [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) {
+      const std::uint32_t len = e - b;
+      for (std::uint32_t t = 0; t < len && !stop;) {
         const std::uint32_t bit = q + t, off = bit & 63u;
         const std::uint32_t take = std::min<std::uint32_t>(64u - off, len - t);
         std::uint64_t bits = mask[bit >> 6] >> off;
@@ -154,13 +154,16 @@ class NeighbourList {
         while (bits) {
           const std::uint32_t j = b + t + static_cast<std::uint32_t>(__builtin_ctzll(bits));
           bits &= bits - 1;
-          if (fn(j)) return true;
+          if (fn(j)) {
+            stop = true;
+            break;
+          }
         }
         t += take;
       }
       q += len;
-    }
-    return false;
+    });
+    return stop;
   }
 
   // walk: fn(j, r_ij, r2, near) for every particle j of i's walk (the cells around i's cell
@@ -248,7 +251,7 @@ class NeighbourList {
     return found;
   }
 
-  // walk: the grid's ranges of i's walk at the build (core/cell_walk.hpp)
+  // cells, walk: the grid's ranges of i's walk at the build (core/cell_walk.hpp)
   template <class Fn>
   void walk_of(std::size_t i, Fn&& fn) const {
     cell_walk(*grid_, build_id_, x_ref_[i], reach2_, fn);
@@ -301,11 +304,8 @@ class NeighbourList {
   Real reach2_ = 0;                              // (support + skin)^2, the build's reach
   std::vector<std::uint32_t> mask_begin_;        // cells: size n + 1, each particle's first word in masks_
   std::vector<std::uint64_t> masks_;             // cells: one bit per candidate of each particle's walk
-  std::vector<std::uint32_t> cell_slot_;         // cells: each particle's cell, among the occupied ones
-  std::vector<std::uint32_t> range_begin_;       // cells: each occupied cell's first entry in ranges_
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // cells: its walk, [begin, end) ranges merged
-  const CellGrid<D>* grid_ = nullptr;            // walk: the grid of the last build
-  std::uint64_t build_id_ = 0;                   // walk: the last build's number among all builds
+  const CellGrid<D>* grid_ = nullptr;            // cells, walk: the grid of the last build
+  std::uint64_t build_id_ = 0;                   // cells, walk: the last build's number among all builds
   std::vector<std::uint8_t> kind_;               // walk: kWalks (not a wall among walls), kWall
   std::vector<std::uint32_t> others_;            // walk: non-wall particles among the first k, size n + 1
   std::vector<std::uint32_t> offset_;               // size n: end of each list in its block

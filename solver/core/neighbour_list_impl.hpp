@@ -31,11 +31,13 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
   };
   x_ref_ = x;
   ++builds_;
-  if (search_ == NeighbourSearch::Walk) {  // nothing but a byte a particle: each visit walks the grid
+  if (search_ != NeighbourSearch::Lists) {  // no lists: each visit walks the grid (core/cell_walk.hpp)
     static std::atomic<std::uint64_t> builds_of_all{0};
     grid_ = &grid;
     build_id_ = ++builds_of_all;
     reach2_ = grid.support() * grid.support();
+  }
+  if (search_ == NeighbourSearch::Walk) {  // nothing but a byte a particle
     kind_.resize(n);
     for_each_particle(n, [&](std::size_t i) {
       const bool wall_i = wall(i);
@@ -44,57 +46,30 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     others_.swap(others);  // a wall's visit skips the cells that hold only walls
     return;
   }
-  if (search_ == NeighbourSearch::Cells) {  // no lists: a bit for each particle of the walk that a list would hold
-    // the occupied cells (the particles are sorted by cell) and the walk of each, its
-    // ranges merged where one ends where the next begins (the same particles in the same
-    // order), empty ones dropped
-    cell_slot_.resize(n);
-    range_begin_.assign(1, 0);
-    ranges_.clear();
-    std::vector<std::uint32_t> walk_length;
-    std::array<int, D> cell{};
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::array<int, D> c = grid.cell_of(x[i]);
-      if (i == 0 || c != cell) {
-        cell = c;
-        std::uint32_t length = 0;
-        grid.for_each_neighbour_range(c, [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) {
-          if (e == b) return;
-          length += e - b;
-          if (ranges_.size() > range_begin_.back() && ranges_.back().second == b)
-            ranges_.back().second = e;
-          else
-            ranges_.emplace_back(b, e);
-        });
-        range_begin_.push_back(static_cast<std::uint32_t>(ranges_.size()));
-        walk_length.push_back(length);
-      }
-      cell_slot_[i] = static_cast<std::uint32_t>(walk_length.size() - 1);
-    }
-    ranges_.shrink_to_fit();
+  if (search_ == NeighbourSearch::Cells) {  // a bit for each particle of the walk that a list would hold
     mask_begin_.resize(n + 1);
     std::vector<std::uint32_t>& words = mask_begin_;  // first the word count of each particle
     for_each_particle(n, [&](std::size_t i) {
-      const bool walks = !wall(i) || !only_walls_around(i);
-      words[i + 1] = walks ? (walk_length[cell_slot_[i]] + 63) / 64 : 0;
+      std::uint32_t length = 0;
+      if (!wall(i) || !only_walls_around(i)) walk_of(i, [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) { length += e - b; });
+      words[i + 1] = (length + 63) / 64;
     });
     words[0] = 0;
     for (std::size_t i = 0; i < n; ++i) words[i + 1] += words[i];  // now where each begins
     masks_.assign(mask_begin_[n], 0);
     masks_.shrink_to_fit();
-    const Real reach2 = grid.support() * grid.support();
     for_each_particle(n, [&](std::size_t i) {
       if (mask_begin_[i + 1] == mask_begin_[i]) return;
       std::uint64_t* mask = masks_.data() + mask_begin_[i];
       const bool wall_i = wall(i);
       std::uint32_t q = 0;
-      grid.for_each_neighbour_range(grid.cell_of(x[i]), [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
+      walk_of(i, [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
         // the grid's own test (CellGrid::visit_range), so the marked are the list's entries
         const Vec<D> xi = x[i] + shift;
         for (std::uint32_t j = b; j < e; ++j, ++q) {
           if (j == i || (wall_i && wall(j))) continue;
           const Vec<D> r = xi - x[j];
-          if (r.squaredNorm() < reach2) mask[q >> 6] |= std::uint64_t{1} << (q & 63u);
+          if (r.squaredNorm() < reach2_) mask[q >> 6] |= std::uint64_t{1} << (q & 63u);
         }
       });
     });
