@@ -62,7 +62,7 @@ void check_memory(const CaseConfig& cfg, const RunEstimate& e, std::optional<dou
   const double rss = resident_memory();
   const double need = e.peak_bytes();
   // what the same run needs without the Verlet lists (cells: the same results, slower by
-  // 5-15 %), or without the masks either (walk: 1.5-1.7 times slower in 3-D)
+  // 5-15 %), or without the masks either (walk: 1.25-1.9 times slower in 3-D)
   const auto need_with = [&](NeighbourSearch search) {
     if (static_cast<int>(search) <= static_cast<int>(cfg.numerics.neighbour_search)) return need;
     CaseConfig other = cfg;
