@@ -166,66 +166,58 @@ class NeighbourList {
     return stop;
   }
 
-  // walk: fn(j, r_ij, r2, near) for every particle j of i's walk (the cells around i's cell
-  // at the build, particles by index), near if j is
-  // within the support of xi now and is neither i nor, for a wall i, a wall: the marked
-  // candidates of the mask, which the walk offers with the others; nothing for a wall
-  // among walls. The grid is the one of the build, unchanged since (Simulation sorts and
-  // builds together).
-  template <class Fn>
-  void for_each_candidate(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
+  // walk: range(first, end, xi, wall_i) for each range of i's walk (the cells around i's
+  // cell at the build, particles by index) that can hold a neighbour: nothing for a wall
+  // among walls, and for a wall no range of walls only. The grid is the one of the build,
+  // unchanged since (Simulation sorts and builds together).
+  template <class Range>
+  void walk_ranges(std::size_t i, const std::vector<Vec<D>>& x, Range&& range) const {
     const std::uint8_t ki = kind_[i];
     if (!(ki & kWalks)) return;
     const Vec<D> xi = x[i];
-    const std::uint32_t self = static_cast<std::uint32_t>(i);
-    const std::uint8_t* kind = kind_.data();
     const bool wall_i = ki & kWall;
-    walk_of(i, [&](std::uint32_t b, std::uint32_t e, const Vec<D>&) {
-      if (wall_i && others_[e] == others_[b]) return;  // walls only: nothing for a wall
-      for (std::uint32_t j = b; j < e; ++j) {
+    walk_of(i, [&](std::uint32_t first, std::uint32_t end, const Vec<D>&) {
+      if (wall_i && others_[end] == others_[first]) return;  // walls only: nothing for a wall
+      range(first, end, xi, wall_i);
+    });
+  }
+
+  // walk: fn(j, r_ij, r2, near) for every particle j of those ranges, near if j is within
+  // the support of xi now and is neither i nor, for a wall i, a wall: the marked
+  // candidates of the mask
+  template <class Fn>
+  void for_each_candidate(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
+    walk_ranges(i, x, [&](std::uint32_t first, std::uint32_t end, const Vec<D>& xi, bool wall_i) {
+      for (std::uint32_t j = first; j < end; ++j) {
         Vec<D> r;
         Real r2;
         const bool near = distance(xi, j, x, r, r2);
-        fn(j, r, r2, near & (j != self) & !(wall_i & ((kind[j] & kWall) != 0)));
+        fn(j, r, r2, near & (j != i) & !(wall_i & ((kind_[j] & kWall) != 0)));
       }
     });
   }
 
   // walk: the neighbours into b in two loops: the indices of those near, without a branch
-  // (most of the walk is out of reach, so a branch would be mispredicted often), then
-  // their r and r2, computed again by the same test (the same bits)
+  // (most of the walk is out of reach, so a branch would be mispredicted often; a non-wall
+  // reads no kinds), then their r and r2, computed again by the same test (the same bits)
   void gather_walk(std::size_t i, const std::vector<Vec<D>>& x, NeighbourBatch<D>& b) const {
     b.start(0);
-    const std::uint8_t ki = kind_[i];
-    if (!(ki & kWalks)) return;
-    const Vec<D> xi = x[i];
     const std::uint32_t self = static_cast<std::uint32_t>(i);
     const std::uint8_t* kind = kind_.data();
-    const bool wall_i = ki & kWall;
-    walk_of(i, [&](std::uint32_t first, std::uint32_t end, const Vec<D>&) {
-      if (wall_i && others_[end] == others_[first]) return;  // walls only: nothing for a wall
+    walk_ranges(i, x, [&](std::uint32_t first, std::uint32_t end, const Vec<D>& xi, bool wall_i) {
       b.room(end - first);
       std::uint32_t* out = b.j.data();
       std::size_t n = b.n;
-      if (wall_i) {
-        for (std::uint32_t j = first; j < end; ++j) {
-          Vec<D> r;
-          Real r2;
-          const bool near = distance(xi, j, x, r, r2);
-          out[n] = j;
-          n += near & (j != self) & ((kind[j] & kWall) == 0);
-        }
-      } else {  // the kinds are not read
-        for (std::uint32_t j = first; j < end; ++j) {
-          Vec<D> r;
-          Real r2;
-          const bool near = distance(xi, j, x, r, r2);
-          out[n] = j;
-          n += near & (j != self);
-        }
+      for (std::uint32_t j = first; j < end; ++j) {
+        Vec<D> r;
+        Real r2;
+        const bool near = distance(xi, j, x, r, r2);
+        out[n] = j;
+        n += near & (j != self) & (!wall_i || (kind[j] & kWall) == 0);
       }
       b.n = n;
     });
+    const Vec<D> xi = x[i];
     for (std::size_t k = 0; k < b.n; ++k) {
       Vec<D> r;
       distance(xi, b.j[k], x, r, b.r2[k]);
