@@ -47,17 +47,9 @@ class CellGrid {
   // included), empty cells too, with the periodic image shift to add to a position in ci:
   // the one walk over the (2k + 1)^D cells, which for_each_neighbour runs on. Rows along
   // x, the rows in lexicographic order of their offsets along y (fastest), then z.
+  // fn may also take the cell's offsets from ci: fn(begin, end, shift, offsets).
   template <class Fn>
-  void for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const {
-    std::array<int, D> lo, hi;
-    lo.fill(-k_);
-    hi.fill(k_);
-    for_each_neighbour_range(ci, lo, hi, fn);
-  }
-  // the same walk over the offsets lo[a]..hi[a] along each axis (a part of it, in its order)
-  template <class Fn>
-  void for_each_neighbour_range(const std::array<int, D>& ci, const std::array<int, D>& lo, const std::array<int, D>& hi,
-                                Fn&& fn) const;
+  void for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const;
 
   // gap2[a][o + k]: the square of the distance along axis a from p (in cell ci) to the
   // nearest face of the cell at offset o, o in -k..k (0 for o = 0): a cell of the walk
@@ -117,9 +109,9 @@ class CellGrid {
 
 template <int D>
 template <class Fn>
-void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, const std::array<int, D>& lo,
-                                           const std::array<int, D>& hi, Fn&& fn) const {
-  std::array<int, D> off = lo;  // the row's offsets along axes 1..D-1 (an odometer, axis 1 fastest)
+void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, Fn&& fn) const {
+  std::array<int, D> off;  // the row's offsets along axes 1..D-1 (an odometer, axis 1 fastest)
+  off.fill(-k_);
   const Real L0 = domain_.hi[0] - domain_.lo[0];
   for (;;) {
     std::array<int, D> c = ci;
@@ -139,7 +131,7 @@ void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, const s
       c[a] = k;
     }
     if (!skip) {
-      for (int o = lo[0]; o <= hi[0]; ++o) {
+      for (int o = -k_; o <= k_; ++o) {
         int k = ci[0] + o;
         Vec<D> s = shift;
         if (k < 0 || k >= n_[0]) {
@@ -160,8 +152,8 @@ void CellGrid<D>::for_each_neighbour_range(const std::array<int, D>& ci, const s
     }
     int a = 1;
     for (; a < D; ++a) {
-      if (++off[a] <= hi[a]) break;
-      off[a] = lo[a];
+      if (++off[a] <= k_) break;
+      off[a] = -k_;
     }
     if (a >= D) return;
   }

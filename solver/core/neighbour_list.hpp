@@ -75,9 +75,7 @@ class NeighbourList {
   template <class Fn>
   [[gnu::flatten]] void for_each_neighbour(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
     if (search_ == NeighbourSearch::Walk) {
-      for_each_candidate(i, x, [&](std::uint32_t j, const Vec<D>& r, Real r2, bool near) {
-        if (near) fn(static_cast<std::size_t>(j), r, r2);
-      });
+      walk_neighbours(i, x, fn);
       return;
     }
     if (search_ == NeighbourSearch::Cells) {
@@ -182,28 +180,30 @@ class NeighbourList {
     });
   }
 
-  // walk: fn(j, r_ij, r2, near) for every particle j of those ranges, near if j is within
-  // the support of xi now and is neither i nor, for a wall i, a wall: the marked
-  // candidates of the mask
+  // walk: whether candidate j of i's walk is one a list would hold (not i, and for a wall
+  // not a wall)
+  bool listable(std::uint32_t j, std::size_t i, bool wall_i) const {
+    return (j != i) & (!wall_i || (kind_[j] & kWall) == 0);
+  }
+
+  // walk: fn(j, r_ij, r2) for every particle j of those ranges within the support of xi
+  // now that a list would hold
   template <class Fn>
-  void for_each_candidate(std::size_t i, const std::vector<Vec<D>>& x, Fn&& fn) const {
+  void walk_neighbours(std::size_t i, const std::vector<Vec<D>>& x, Fn& fn) const {
     walk_ranges(i, x, [&](std::uint32_t first, std::uint32_t end, const Vec<D>& xi, bool wall_i) {
       for (std::uint32_t j = first; j < end; ++j) {
         Vec<D> r;
         Real r2;
-        const bool near = distance(xi, j, x, r, r2);
-        fn(j, r, r2, near & (j != i) & !(wall_i & ((kind_[j] & kWall) != 0)));
+        if (distance(xi, j, x, r, r2) && listable(j, i, wall_i)) fn(static_cast<std::size_t>(j), r, r2);
       }
     });
   }
 
   // walk: the neighbours into b in two loops: the indices of those near, without a branch
-  // (most of the walk is out of reach, so a branch would be mispredicted often; a non-wall
-  // reads no kinds), then their r and r2, computed again by the same test (the same bits)
+  // (most of the walk is out of reach, so a branch would be mispredicted often), then
+  // their r and r2, computed again by the same test (the same bits)
   void gather_walk(std::size_t i, const std::vector<Vec<D>>& x, NeighbourBatch<D>& b) const {
     b.start(0);
-    const std::uint32_t self = static_cast<std::uint32_t>(i);
-    const std::uint8_t* kind = kind_.data();
     walk_ranges(i, x, [&](std::uint32_t first, std::uint32_t end, const Vec<D>& xi, bool wall_i) {
       b.room(end - first);
       std::uint32_t* out = b.j.data();
@@ -213,7 +213,7 @@ class NeighbourList {
         Real r2;
         const bool near = distance(xi, j, x, r, r2);
         out[n] = j;
-        n += near & (j != self) & (!wall_i || (kind[j] & kWall) == 0);
+        n += near & listable(j, i, wall_i);
       }
       b.n = n;
     });
@@ -236,7 +236,7 @@ class NeighbourList {
       if (found || ((ki & kWall) && others_[e] == others_[b])) return;  // a wall lists no wall
       const Vec<D> xi = x_ref_[i] + shift;
       for (std::uint32_t j = b; j < e && !found; ++j) {
-        if (j == i || ((ki & kWall) && (kind_[j] & kWall))) continue;
+        if (!listable(j, i, ki & kWall)) continue;
         found = pred(static_cast<std::size_t>(j)) && (xi - x_ref_[j]).squaredNorm() < reach2_;
       }
     });
