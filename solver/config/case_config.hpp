@@ -166,6 +166,7 @@ struct DiagnosticsConfig {
   int front_min_neighbours = 3;  // flowing neighbours a particle needs to count for the front
   Real bed_cell = 0;             // erosion grid cell (m); 0 = 4 dp
   std::vector<Real> gauges;      // x of the gauge sections (m)
+  std::vector<Real> reaches;     // x of sections: the flowing volume upstream of each (where the mass is)
   Real gauge_width = 0;          // window along x (m); 0 = 4 dp
   Real centre_half_width = 0;    // 3-D: window across the channel centre y = centre_y; 0 = 4 dp
   Real centre_y = 0;

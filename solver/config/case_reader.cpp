@@ -251,11 +251,13 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
     dc.interval = d.real("interval", 0.0, Range::non_negative());
     dc.front_min_neighbours = d.integer("front_min_neighbours", 3, Range::between(0, 1000));
     dc.bed_cell = d.real("bed_cell", 0.0, Range::non_negative());
-    const YAML::Node g = d.child("gauges", false);
-    if (g) {
-      const std::string gp = d.key_path("gauges");
+    for (const auto& [key, xs] : {std::pair<const char*, std::vector<Real>*>{"gauges", &dc.gauges},
+                                  std::pair<const char*, std::vector<Real>*>{"reaches", &dc.reaches}}) {
+      const YAML::Node g = d.child(key, false);
+      if (!g) continue;
+      const std::string gp = d.key_path(key);
       if (!g.IsSequence()) src.fail(g, gp, "expected a list of x positions (m)");
-      for (std::size_t k = 0; k < g.size(); ++k) dc.gauges.push_back(yaml_real(g[k], gp, src));
+      for (std::size_t k = 0; k < g.size(); ++k) xs->push_back(yaml_real(g[k], gp, src));
     }
     dc.gauge_width = d.real("gauge_width", 0.0, Range::non_negative());
     dc.centre_half_width = d.real("centre_half_width", 0.0, Range::non_negative());  // 3-D only

@@ -121,6 +121,14 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
     add(gauge_name("sigma", xg).c_str(), sigma);
     add(gauge_name("pbed", xg).c_str(), pbed);
   }
+  // reaches: the flowing volume upstream of each section (m^3; m^2 per metre in 2-D), in
+  // particle order for each, so the sums do not depend on the thread count
+  for (const Real xr : cfg.reaches) {
+    Real volume = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (flowing(i) && P.x[i][0] < xr) volume += P.mass[i] / P.rho[i];
+    add(gauge_name("volume_behind", xr).c_str(), volume);
+  }
   return d;
 }
 

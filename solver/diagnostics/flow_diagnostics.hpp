@@ -26,6 +26,9 @@ namespace df {
 // stress at the bed: the particles' effective pressure, sigma'_j where the pore pressure
 // evolves, else (1 - lambda_j) w_j, fitted against the weight above them w_j by a line
 // and taken at w = sigma).
+// Reaches (diagnostics.reaches): at each section x_r, volume_behind_<x_r>, the volume of
+// flowing material upstream of it (x < x_r; m^2 per metre in 2-D), which says where the
+// mass of a flow is.
 // `removed`: particles that have left the domain so far.
 template <int D>
 DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,

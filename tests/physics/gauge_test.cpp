@@ -62,7 +62,8 @@ TEST(FlowGauges, BasalStressIsTheWeightAndThePorePressureItsShare) {
 // 0.53 sigma; a self-regulated one, sigma' = 300 Pa at every depth, sigma - 300; a mixed
 // one, sigma' = 300 + 0.2 w, 0.8 sigma - 300. (The lowest particles alone, 1 - sigma'/w at
 // their centres, would read the self-regulated ratio 0.003 low here, and 0.14 low in the
-// flume's 0.1 m flow at dp 0.1 with its sigma' of 250 Pa.)
+// flume's 0.1 m flow at dp 0.1 with its sigma' of 250 Pa.) On the same layer, the
+// reaches (diagnostics.reaches) must hold H x of it upstream of a section at x.
 TEST(FlowGauges, EffectiveStressIsTakenAtTheBedAlongTheColumnsProfile) {
   const double dp = 0.05, rho = 2076, g = 9.81, H = 0.4;
   Domain<2> dom;
@@ -91,6 +92,16 @@ TEST(FlowGauges, EffectiveStressIsTakenAtTheBedAlongTheColumnsProfile) {
     const char* name;
     double a, b;  // sigma' = a + b w
   };
+  // the reaches: a section between lattice columns has H x upstream of it (m^2 per metre)
+  cfg.reaches = {-1.0, 0.5, 2.02, 10.0};
+  {
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -g), dp, 0);
+    const double expect[] = {0.0, H * 0.5, H * 2.0, H * 4.0};  // 2.02 m: 40 columns of 0.05
+    for (std::size_t k = 0; k < cfg.reaches.size(); ++k) {
+      const std::string name = gauge_name("volume_behind", cfg.reaches[k]);
+      EXPECT_NEAR(column(d, name), expect[k], 1e-12) << name;
+    }
+  }
   for (const Profile& f : {Profile{"drained", 0.0, 0.47}, Profile{"self-regulated", 300.0, 0.0},
                            Profile{"mixed", 300.0, 0.2}}) {
     for (std::size_t i = 0; i < P.size(); ++i) P.sigma_eff[i] = f.a + f.b * weight_above(i);

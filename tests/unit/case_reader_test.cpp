@@ -100,6 +100,9 @@ TEST(CaseReader, OverridesFromTheCommandLine) {
   expect_error(kValid, R"(numerics\.neighbour_search.*unknown choice 'verlet' \(expected one of: )",
                {"numerics.neighbour_search=verlet"});
   expect_error(kValid, R"(geometry is a list: use an index)", {"geometry.x.kind=fluid"});
+  const CaseConfig reaches = read_case_text(kValid, "tiny.yaml", {"diagnostics.reaches=[0, 32.5]"});
+  EXPECT_EQ(reaches.diagnostics.reaches, (std::vector<Real>{0.0, 32.5}));
+  expect_error(kValid, R"(diagnostics\.reaches.*expected a list of x positions)", {"diagnostics.reaches=3"});
 }
 
 TEST(CaseReader, UnknownKeyNamesKeyAndLine) {
