@@ -12,7 +12,9 @@ modelled side by side:
   - the front's position at 4, 6, 8 and 10 s;
   - the basal pore-pressure ratio p_b/sigma in each of the four seconds after arrival
     (measured and modelled each after its own arrival: the mean of pbed over the mean of
-    sigma in the second), where the run has the columns sigma_<x> and pbed_<x>.
+    sigma in the second), where the run has the columns sigma_<x> and pbed_<x>;
+  - where the run has diagnostics.reaches, the share of the flowing volume upstream of
+    each section at 2, 4, 6, 7, 8 and 10 s (volume_behind_0 is what the hopper holds).
 With --plots it writes flow_thickness_x32m.png and flow_thickness_x66m.png (runs against
 the data's mean and standard-deviation band; below it, where the run has them, the basal
 normal stress and pore pressure against the measured, all averaged as h is), front_position.png (x(t) of all runs) and
@@ -70,6 +72,7 @@ def read_data_pressures(data_dir, x):
 
 RATIO_SECONDS = 4
 FRONT_TIMES = [4, 6, 8, 10]
+REACH_TIMES = [2, 4, 6, 7, 8, 10]
 
 
 def ratio_means(t, sigma, pbed, start):
@@ -153,6 +156,9 @@ def member_columns(run):
         for extra in ("sigma_%d" % x, "pbed_%d" % x):
             if extra in rows[0]:
                 cols[extra] = column(rows, extra)
+    for name in rows[0]:
+        if name.startswith("volume_behind_"):  # diagnostics.reaches
+            cols[name] = column(rows, name)
     return cols
 
 
@@ -171,7 +177,8 @@ def ensemble_columns(runs):
 def compare(run, data_dir, width, cols=None):
     cols = cols if cols is not None else member_columns(run)
     t = cols["time"]
-    out = {"run": run, "t": t, "front": cols["front_x"], "gauges": {}, "smooth": width}
+    out = {"run": run, "t": t, "front": cols["front_x"], "gauges": {}, "smooth": width,
+           "reaches": sorted((float(k[len("volume_behind_"):]), cols[k]) for k in cols if k.startswith("volume_behind_"))}
     for x in GAUGES:
         h = smooth(t, cols["h_%d" % x], width)
         td, hd, sd = read_data(data_dir, x)
@@ -208,6 +215,12 @@ def report(results):
         fronts = [(T, interp(r["t"], r["front"], T)) for T in FRONT_TIMES if T <= r["t"][-1]]
         if fronts:
             lines.append("  front: " + ", ".join("%.1f m at %g s" % (xf, T) for T, xf in fronts))
+        if r["reaches"]:
+            times = [T for T in REACH_TIMES if T <= r["t"][-1]]
+            lines.append("  volume upstream of x (share of the start's total) at %s s:" % " / ".join("%g" % T for T in times))
+            total = r["reaches"][-1][1][0]
+            for x, v in r["reaches"]:
+                lines.append("    x < %-5g %s" % (x, " ".join("%.3f" % (interp(r["t"], v, T) / total) for T in times)))
         for x, g in r["gauges"].items():
             if "ratio" in g:
                 m, s_ = g["ratio"]
