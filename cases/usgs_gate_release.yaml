@@ -32,7 +32,7 @@ materials:
     # sigma' and m of each particle, from a hydrostatic start: GI14's measured values
     # (the defaults: m0 0.61, m_crit 0.64, k0 2.5e-11 m^2, mu_f 0.005 Pa s, ...)
     pore_pressure: {column: 0.5}
-    mu_max: 2000
+    mu_max: 2000                         # not numerical here: the hopper's creep, and the arrivals, move with it (docs/validation.md)
 time:
   end: 20.0
   output_interval: 0.5
@@ -50,6 +50,7 @@ walls:
 diagnostics:
   interval: 0.02
   gauges: [2, 32, 66, 90]
+  reaches: [0, 32, 66]                   # volume_behind_0: what the hopper still holds
   gauge_width: 1.0
   centre_half_width: 0.25
 geometry:
