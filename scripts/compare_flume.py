@@ -9,6 +9,8 @@ modelled side by side:
   - peak thickness and its time;
   - the RMS difference of h(t) over the passage of the flow (from the measured arrival
     to 10 s after it);
+  - the mean thickness over the 3 s after arrival (measured and modelled each after its
+    own), which a train of pulses moves less than it moves the peak;
   - the front's position at 4, 6, 8 and 10 s;
   - the basal pore-pressure ratio p_b/sigma in each of the four seconds after arrival
     (measured and modelled each after its own arrival: the mean of pbed over the mean of
@@ -73,6 +75,7 @@ def read_data_pressures(data_dir, x):
 RATIO_SECONDS = 4
 FRONT_TIMES = [4, 6, 8, 10]
 REACH_TIMES = [2, 4, 6, 7, 8, 10]
+PASSAGE_MEAN = 3.0    # s: the mean thickness over this long after arrival (pulses averaged out)
 
 
 def ratio_means(t, sigma, pbed, start):
@@ -127,6 +130,14 @@ def interp(t, y, at):
             hi = mid
     w = (at - t[lo]) / (t[hi] - t[lo])
     return y[lo] * (1 - w) + y[hi] * w
+
+
+def window_mean(t, y, start, width):
+    """The mean of y over [start, start + width), or nan where the series does not cover it."""
+    if math.isnan(start) or t[-1] < start + width:
+        return math.nan
+    v = [y[i] for i in range(len(t)) if start <= t[i] < start + width]
+    return sum(v) / len(v) if v else math.nan
 
 
 def smooth(t, y, width):
@@ -191,6 +202,7 @@ def compare(run, data_dir, width, cols=None):
         out["gauges"][x] = {
             "h": h, "data": (td, hd, sd),
             "arrival": (a_m, a_s), "peak": (hd[k_m], h[k_s]), "peak_time": (td[k_m], t[k_s]), "rms": rms,
+            "passage": (window_mean(td, hd, a_m, PASSAGE_MEAN), window_mean(t, h, a_s, PASSAGE_MEAN)),
         }
         pressures = read_data_pressures(data_dir, x)
         if pressures and "sigma_%d" % x in cols and not math.isnan(a_s):
@@ -212,6 +224,11 @@ def report(results):
             (am, asim), (pm, ps), (tm, ts) = g["arrival"], g["peak"], g["peak_time"]
             lines.append("  x=%-4d  %6.2f  %6.2f %+5.0f%%   %6.3f  %6.3f %+5.0f%%   %6.2f  %6.2f     %.3f" % (
                 x, am, asim, 100 * (asim - am) / am, pm, ps, 100 * (ps - pm) / pm, tm, ts, g["rms"]))
+        for x, g in r["gauges"].items():
+            pm, ps = g["passage"]
+            if not math.isnan(ps):
+                lines.append("  x=%-4d  mean h over the %g s after arrival: measured %.3f, model %.3f (%+.0f%%)" % (
+                    x, PASSAGE_MEAN, pm, ps, 100 * (ps - pm) / pm))
         fronts = [(T, interp(r["t"], r["front"], T)) for T in FRONT_TIMES if T <= r["t"][-1]]
         if fronts:
             lines.append("  front: " + ", ".join("%.1f m at %g s" % (xf, T) for T, xf in fronts))
