@@ -234,8 +234,9 @@ def report(results):
             lines.append("  front: " + ", ".join("%.1f m at %g s" % (xf, T) for T, xf in fronts))
         if r["reaches"]:
             times = [T for T in REACH_TIMES if T <= r["t"][-1]]
-            lines.append("  volume upstream of x (share of the start's total) at %s s:" % " / ".join("%g" % T for T in times))
-            total = r["reaches"][-1][1][0]
+            last, total = r["reaches"][-1][0], r["reaches"][-1][1][0]
+            lines.append("  volume upstream of x (share of what was upstream of x = %g at the start) at %s s:" % (
+                last, " / ".join("%g" % T for T in times)))
             for x, v in r["reaches"]:
                 lines.append("    x < %-5g %s" % (x, " ".join("%.3f" % (interp(r["t"], v, T) / total) for T in times)))
         for x, g in r["gauges"].items():
