@@ -1,6 +1,7 @@
 #include "config/case_reader.hpp"
 
 #include "config/material_reader.hpp"
+#include "core/format.hpp"
 #include "yaml/document.hpp"
 #include "yaml/yaml_map.hpp"
 
@@ -257,7 +258,14 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
       if (!g) continue;
       const std::string gp = d.key_path(key);
       if (!g.IsSequence()) src.fail(g, gp, "expected a list of x positions (m)");
-      for (std::size_t k = 0; k < g.size(); ++k) xs->push_back(yaml_real(g[k], gp, src));
+      for (std::size_t k = 0; k < g.size(); ++k) {
+        const Real x = yaml_real(g[k], gp, src);
+        // the columns are named by x as format_number writes it (h_32, volume_behind_0)
+        for (const Real earlier : *xs)
+          if (format_number(earlier) == format_number(x))
+            src.fail(g[k], gp, "x = " + format_number(x) + " is listed twice (its columns would be written twice)");
+        xs->push_back(x);
+      }
     }
     dc.gauge_width = d.real("gauge_width", 0.0, Range::non_negative());
     dc.centre_half_width = d.real("centre_half_width", 0.0, Range::non_negative());  // 3-D only

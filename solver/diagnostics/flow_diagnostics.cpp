@@ -1,20 +1,16 @@
 #include "diagnostics/flow_diagnostics.hpp"
 
+#include "core/format.hpp"
 #include "core/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <vector>
 
 namespace df {
 
-std::string gauge_name(const char* prefix, Real x) {
-  std::ostringstream s;
-  s << prefix << '_' << x;
-  return s.str();
-}
+std::string gauge_name(const char* prefix, Real x) { return std::string(prefix) + '_' + format_number(x); }
 
 template <int D>
 DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,

@@ -103,6 +103,7 @@ TEST(CaseReader, OverridesFromTheCommandLine) {
   const CaseConfig reaches = read_case_text(kValid, "tiny.yaml", {"diagnostics.reaches=[0, 32.5]"});
   EXPECT_EQ(reaches.diagnostics.reaches, (std::vector<Real>{0.0, 32.5}));
   expect_error(kValid, R"(diagnostics\.reaches.*expected a list of x positions)", {"diagnostics.reaches=3"});
+  expect_error(kValid, R"(diagnostics\.gauges.*x = 32 is listed twice)", {"diagnostics.gauges=[2, 32, 32.0000001]"});
 }
 
 TEST(CaseReader, UnknownKeyNamesKeyAndLine) {
