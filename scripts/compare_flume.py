@@ -75,6 +75,7 @@ def read_data_pressures(data_dir, x):
 RATIO_SECONDS = 4
 FRONT_TIMES = [4, 6, 8, 10]
 REACH_TIMES = [2, 4, 6, 7, 8, 10]
+REACH_PREFIX = "volume_behind_"  # diagnostics.reaches: volume_behind_<x>
 PASSAGE_MEAN = 3.0    # s: the mean thickness over this long after arrival (pulses averaged out)
 
 
@@ -168,7 +169,7 @@ def member_columns(run):
             if extra in rows[0]:
                 cols[extra] = column(rows, extra)
     for name in rows[0]:
-        if name.startswith("volume_behind_"):  # diagnostics.reaches
+        if name.startswith(REACH_PREFIX):
             cols[name] = column(rows, name)
     return cols
 
@@ -189,7 +190,7 @@ def compare(run, data_dir, width, cols=None):
     cols = cols if cols is not None else member_columns(run)
     t = cols["time"]
     out = {"run": run, "t": t, "front": cols["front_x"], "gauges": {}, "smooth": width,
-           "reaches": sorted((float(k[len("volume_behind_"):]), cols[k]) for k in cols if k.startswith("volume_behind_"))}
+           "reaches": sorted((float(k[len(REACH_PREFIX):]), cols[k]) for k in cols if k.startswith(REACH_PREFIX))}
     for x in GAUGES:
         h = smooth(t, cols["h_%d" % x], width)
         td, hd, sd = read_data(data_dir, x)

@@ -252,21 +252,25 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
     dc.interval = d.real("interval", 0.0, Range::non_negative());
     dc.front_min_neighbours = d.integer("front_min_neighbours", 3, Range::between(0, 1000));
     dc.bed_cell = d.real("bed_cell", 0.0, Range::non_negative());
-    for (const auto& [key, xs] : {std::pair<const char*, std::vector<Real>*>{"gauges", &dc.gauges},
-                                  std::pair<const char*, std::vector<Real>*>{"reaches", &dc.reaches}}) {
+    // x positions of sections; each names its columns by x as format_number writes it
+    // (h_32, volume_behind_0: diagnostics/flow_diagnostics.cpp), so no two may write alike
+    const auto read_sections = [&](const char* key, std::vector<Real>& xs) {
       const YAML::Node g = d.child(key, false);
-      if (!g) continue;
+      if (!g) return;
       const std::string gp = d.key_path(key);
       if (!g.IsSequence()) src.fail(g, gp, "expected a list of x positions (m)");
+      std::vector<std::string> names;
       for (std::size_t k = 0; k < g.size(); ++k) {
         const Real x = yaml_real(g[k], gp, src);
-        // the columns are named by x as format_number writes it (h_32, volume_behind_0)
-        for (const Real earlier : *xs)
-          if (format_number(earlier) == format_number(x))
-            src.fail(g[k], gp, "x = " + format_number(x) + " is listed twice (its columns would be written twice)");
-        xs->push_back(x);
+        std::string name = format_number(x);
+        if (std::find(names.begin(), names.end(), name) != names.end())
+          src.fail(g[k], gp, "x = " + name + " is listed twice (its columns would be written twice)");
+        names.push_back(std::move(name));
+        xs.push_back(x);
       }
-    }
+    };
+    read_sections("gauges", dc.gauges);
+    read_sections("reaches", dc.reaches);
     dc.gauge_width = d.real("gauge_width", 0.0, Range::non_negative());
     dc.centre_half_width = d.real("centre_half_width", 0.0, Range::non_negative());  // 3-D only
     dc.centre_y = d.real("centre_y", 0.0);
