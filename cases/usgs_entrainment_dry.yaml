@@ -19,7 +19,7 @@ materials:
     n: 1
     yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0}
     # sigma' and m of each particle, from a hydrostatic start (GI14's measured values)
-    pore_pressure: {column: 0.5}
+    pore_pressure: {column: 0.5, segregation: 0.08}   # beta: the gate release's fit (dp 0.025)
     mu_max: 2000
   bed:                                   # Table 1's bed sediment
     density: 1650
@@ -45,7 +45,7 @@ phase_change: {criterion: stress}      # erosion decided by stress (docs/model.m
 walls:                                   # the rough bed, as cases/usgs_gate_release.yaml
   slip: coulomb
   friction_angle: 40.7                   # measured (GI14 Table 2)
-  turbulence: 1350                       # Voellmy's xi, the gate release's fit (dp 0.025)
+  turbulence: 2000                       # Voellmy's xi, the gate release's fit (dp 0.025)
   turbulence_column: 0.5
 diagnostics:
   interval: 0.02

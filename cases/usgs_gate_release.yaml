@@ -5,10 +5,12 @@
 #
 # The model (docs/model.md; every parameter and its source: docs/validation.md): the bed
 # a Coulomb friction law at the measured basal friction angle with Voellmy's resistance
-# on the depth-averaged speed (xi, the one fitted parameter, fitted at dp 0.025), the
-# debris's pore pressure evolving by D-Claw's dilatancy and drainage with George &
-# Iverson's (2014) measured SGM values, Table 1's viscosity. The arrivals at dp 0.05 and
-# 0.025 within 1.5 % of each other, 0.1 and 0.05 within 1.1 % (docs/validation.md).
+# on the depth-averaged speed (xi), the debris's pore pressure evolving by D-Claw's
+# dilatancy and drainage with George & Iverson's (2014) measured SGM values, the coarse
+# grains' segregation to the front (Gray & Kokelaar's beta), Table 1's viscosity. Two
+# fitted parameters, xi and beta, fitted together once at dp 0.025. The arrivals at dp
+# 0.1, 0.05 and 0.025: 3.72 s at 32 m at all three, 6.62 / 6.62 / 6.82 s at 66 m
+# (docs/validation.md, "Gate release against the gauges").
 #
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw
@@ -18,7 +20,7 @@
 name: usgs_gate_release
 description: USGS flume gate release, 9.9 m^3 SGM, rigid bed
 dimension: 2
-dp: 0.05                                 # about 4 minutes on 2 cores in 2-D; docs/validation.md
+dp: 0.05                                 # about 5 minutes on one core in 2-D; docs/validation.md
 domain: {min: [-6.0, -1.8, -1.0], max: [100.0, 1.8, 10.5]}
 gravity: [5.0525, 0.0, -8.4088]          # 9.81 (sin 31, 0, -cos 31)
 materials:
@@ -30,8 +32,10 @@ materials:
     n: 1
     yield: {criterion: mohr_coulomb, phi: 40, cohesion: 0}
     # sigma' and m of each particle, from a hydrostatic start: GI14's measured values
-    # (the defaults: m0 0.61, m_crit 0.64, k0 2.5e-11 m^2, mu_f 0.005 Pa s, ...)
-    pore_pressure: {column: 0.5}
+    # (the defaults: m0 0.61, m_crit 0.64, k0 2.5e-11 m^2, mu_f 0.005 Pa s, ...), and the
+    # coarse grains' segregation to the front with Gray & Kokelaar's beta, fitted at dp
+    # 0.025 to the drained head at 66 m (docs/validation.md, "xi and beta fitted together")
+    pore_pressure: {column: 0.5, segregation: 0.08}
     mu_max: 2000                         # not numerical here: the hopper's creep, and the arrivals, move with it (docs/validation.md)
 time:
   end: 20.0
@@ -45,7 +49,7 @@ numerics:
 walls:
   slip: coulomb
   friction_angle: 40.7                   # the rough bed's, measured (GI14 Table 2)
-  turbulence: 1350                       # Voellmy's xi (m/s^2), fitted to the arrivals at 32 and 66 m (dp 0.025)
+  turbulence: 2000                       # Voellmy's xi (m/s^2), fitted to the arrivals at 32 and 66 m (dp 0.025)
   turbulence_column: 0.5                 # ... on the depth-averaged speed of 0.5 m columns
 diagnostics:
   interval: 0.02

@@ -79,14 +79,19 @@ REACH_PREFIX = "volume_behind_"  # diagnostics.reaches: volume_behind_<x>
 PASSAGE_MEAN = 3.0    # s: the mean thickness over this long after arrival (pulses averaged out)
 
 
-def ratio_means(t, sigma, pbed, start):
-    """p_b/sigma in each of the RATIO_SECONDS seconds after start: mean pbed / mean sigma."""
+def second_means(t, y, start):
+    """The mean of y in each of the RATIO_SECONDS seconds after start (nan where none)."""
     out = []
     for k in range(RATIO_SECONDS):
         idx = [i for i in range(len(t)) if start + k <= t[i] < start + k + 1]
-        s_ = sum(sigma[i] for i in idx)
-        out.append(sum(pbed[i] for i in idx) / s_ if idx and s_ > 0 else math.nan)
+        out.append(sum(y[i] for i in idx) / len(idx) if idx else math.nan)
     return out
+
+
+def ratio_means(t, sigma, pbed, start):
+    """p_b/sigma in each of the RATIO_SECONDS seconds after start: mean pbed / mean sigma."""
+    return [p / s_ if s_ > 0 else math.nan
+            for p, s_ in zip(second_means(t, pbed, start), second_means(t, sigma, start))]
 
 
 def read_run(run):
@@ -210,6 +215,11 @@ def compare(run, data_dir, width, cols=None):
             tp, sp, pp = pressures
             out["gauges"][x]["ratio"] = (ratio_means(tp, sp, pp, a_m),
                                          ratio_means(t, cols["sigma_%d" % x], cols["pbed_%d" % x], a_s))
+            # what the ratio is made of: the thickness and the effective stress sigma - p_b (Pa)
+            out["gauges"][x]["parts"] = (
+                (second_means(td, hd, a_m), second_means(tp, [1000.0 * (s_ - p) for s_, p in zip(sp, pp)], a_m)),
+                (second_means(t, cols["h_%d" % x], a_s),
+                 second_means(t, [s_ - p for s_, p in zip(cols["sigma_%d" % x], cols["pbed_%d" % x])], a_s)))
             out["gauges"][x]["stress"] = ((tp, sp, pp), (smooth(t, [v / 1000.0 for v in cols["sigma_%d" % x]], width),
                                                          smooth(t, [v / 1000.0 for v in cols["pbed_%d" % x]], width)))
     return out
@@ -245,6 +255,9 @@ def report(results):
                 m, s_ = g["ratio"]
                 lines.append("  x=%-4d  p_b/sigma in seconds 1-%d after arrival: measured %s, model %s" % (
                     x, RATIO_SECONDS, " ".join("%.2f" % v for v in m), " ".join("%.2f" % v for v in s_)))
+                (hm, em), (hs, es) = g["parts"]
+                lines.append("  x=%-4d  h (m) / sigma - p_b (Pa) in those seconds: measured %s, model %s" % (
+                    x, " ".join("%.3f/%.0f" % v for v in zip(hm, em)), " ".join("%.3f/%.0f" % v for v in zip(hs, es))))
     return "\n".join(lines)
 
 

@@ -89,8 +89,9 @@ TEST(PorePressure, SegregationCarriesCoarseGrainsToTheFront) {
   EXPECT_GT(head, 0.8);
   EXPECT_LT(tail, 0.45);
 
-  // without segregation the coarse fraction is not carried
-  const CaseConfig off = test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2"});
+  // without segregation (the case has it: switched off here) the coarse fraction is not carried
+  const CaseConfig off = test::load_case(test::source_path("cases/usgs_gate_release.yaml"),
+                                         {"dp=0.2", "materials.debris.pore_pressure.segregation=0"});
   Simulation<2> sim0(off);
   for (int k = 0; k < 10; ++k) sim0.step();
   for (std::size_t i = 0; i < sim0.particles().size(); ++i) ASSERT_EQ(sim0.particles().coarse[i], 0.0);
