@@ -14,7 +14,8 @@ modelled side by side:
   - the front's position at 4, 6, 8 and 10 s;
   - the basal pore-pressure ratio p_b/sigma in each of the four seconds after arrival
     (measured and modelled each after its own arrival: the mean of pbed over the mean of
-    sigma in the second), where the run has the columns sigma_<x> and pbed_<x>;
+    sigma in the second), where the run has the columns sigma_<x> and pbed_<x>, and
+    what each second's ratio is made of: the mean h and the mean sigma - p_b (Pa);
   - where the run has diagnostics.reaches, the share of the flowing volume upstream of
     each section at 2, 4, 6, 7, 8 and 10 s (volume_behind_0 is what the hopper holds).
 With --plots it writes flow_thickness_x32m.png and flow_thickness_x66m.png (runs against
