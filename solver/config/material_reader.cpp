@@ -97,7 +97,7 @@ void read_pore_pressure(YamlMap& mat, MaterialConfig& m) {
   }
   c.coarse_fraction = s.real("coarse_fraction", c.coarse_fraction, Range::open(0, 1));
   c.sorting_length = s.real("sorting_length", c.sorting_length, Range::non_negative());
-  if (c.sorting_length > 0 && !c.sorts())
+  if (c.sorting_length > 0 && !c.segregates())
     s.fail("sorting_length", "only used with segregation (beta > 0 or profile)");
   c.coarse_permeability_decades =
       s.real("coarse_permeability_decades", c.coarse_permeability_decades, Range::non_negative());
