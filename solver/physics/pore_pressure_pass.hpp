@@ -2,8 +2,10 @@
 // flow depth h of each column (the volume of moving material per unit area, in columns
 // `column` wide along x, and y in 3-D), then sigma' and m of every moving particle of a
 // material with pore_pressure, by an explicit step of dt with its speed, pressure and
-// column depth. The column sums run in particle order on one thread, so the result does
-// not depend on the thread count.
+// column depth, and the share b of the column's base that drains (1 - B of the static bed
+// in the column, volume-weighted; 0 on the flume's floor: rheology/pore_pressure.hpp,
+// rates). The column sums run in particle order on one thread, so the result does not
+// depend on the thread count.
 #pragma once
 
 #include "core/domain.hpp"
@@ -22,19 +24,32 @@ namespace df {
 template <int D>
 void pore_pressure_pass(Particles<D>& P, const std::vector<Material>& materials, const Domain<D>& domain, Real dp,
                         Real dt, std::vector<Real>& depth) {
+  std::vector<Real> drains;  // 1 - B of each material, as a static bed (base_drainage)
+  for (const Material& m : materials) drains.push_back(pore::base_drainage(m.load_transfer()));
   for (std::size_t k = 0; k < materials.size(); ++k) {
     if (!materials[k].pore) continue;
     const PorePressureConfig& c = *materials[k].pore;
     const FlowColumns<D> cols(domain, c.column);
     depth.assign(cols.size(), 0.0);
-    for (std::size_t i = 0; i < P.size(); ++i)
+    std::vector<Real> bed(cols.size(), 0.0), drained_bed(cols.size(), 0.0);  // static bed volume, times b
+    for (std::size_t i = 0; i < P.size(); ++i) {
       if (moves(P.phase[i])) depth[cols.of(P.x[i])] += P.mass[i] / P.rho[i];
+      if (P.phase[i] == Phase::SedimentStatic) {
+        const std::size_t col = cols.of(P.x[i]);
+        const Real V = P.mass[i] / P.rho[i];
+        bed[col] += V;
+        drained_bed[col] += V * drains[P.material[i]];
+      }
+    }
     for (Real& d : depth) d /= cols.area();
     for_each_particle(P.size(), [&](std::size_t i) {
       if (P.material[i] != k || !moves(P.phase[i])) return;
-      const Real h = std::max(depth[cols.of(P.x[i])], dp);
+      const std::size_t col = cols.of(P.x[i]);
+      const Real h = std::max(depth[col], dp);
       const Real p = std::max<Real>(P.p[i], 0.0);
-      const pore::Rates r = pore::rates(c, P.sigma_eff[i], P.solid_frac[i], p, P.rho[i], P.v[i].norm(), h, P.coarse[i]);
+      const Real b = bed[col] > 0 ? drained_bed[col] / bed[col] : 0.0;
+      const pore::Rates r =
+          pore::rates(c, P.sigma_eff[i], P.solid_frac[i], p, P.rho[i], P.v[i].norm(), h, P.coarse[i], b);
       // only sigma' >= 0 is held: a dip of p (noise, the free surface) must not cut it for
       // good; the ratio 1 - sigma'/p is clamped to [0, 1] where it is used
       P.sigma_eff[i] = std::max<Real>(P.sigma_eff[i] + dt * r.sigma, 0.0);

@@ -11,7 +11,8 @@
 // of the mixture), alpha = a / (m (sigma' + sigma_0)) the compressibility, tan(psi) =
 // m - m_crit / (1 + sqrt(N)) the dilatancy, N = mu_f gdot / (rho_s gdot^2 delta^2 +
 // sigma'), k = k0 exp((0.6 - m)/0.04) the permeability, T = 4 h^2 alpha mu_f / (pi^2 k)
-// the first drainage mode of a layer h deep (impermeable bed, drained surface), and
+// the first drainage mode of a layer h deep (impermeable bed, drained surface; over a
+// draining bed both faces, below), and
 // gdot = 2 |u| / h D-Claw's shear rate. sigma' is kept >= 0 (not <= p: a momentary dip of
 // the SPH pressure must not cut it for good). A dense mixture (m > m_eq) dilates under shear
 // and sucks fluid in (sigma' rises, the flow strengthens); a loose one contracts and
@@ -95,17 +96,29 @@ inline Real drainage_time(const PorePressureConfig& c, Real h, Real alpha, Real 
 }
 
 // The rates of a particle with effective pressure sigma, solid fraction m, pressure p,
-// density rho, speed relative to the bed u, in a flow h deep, coarse fraction chi.
-inline Rates rates(const PorePressureConfig& c, Real sigma, Real m, Real p, Real rho, Real u, Real h, Real chi = 0) {
+// density rho, speed relative to the bed u, in a flow h deep, coarse fraction chi, over a
+// base that drains the share b of the contact (0: the impermeable flume floor or a
+// saturated bed, whose pore water takes the load; 1 a dry bed, whose open pores drain it,
+// base_drainage below): the layer then drains at both faces, its first mode T / 4, and
+// toward no pore pressure, the free drainage of a layer on an open base; b between the two
+// interpolates both.
+inline Rates rates(const PorePressureConfig& c, Real sigma, Real m, Real p, Real rho, Real u, Real h, Real chi = 0,
+                   Real b = 0) {
   const Real alpha = compressibility(c, m, sigma);
   const Real gdot = 2.0 * u / h;
-  const Real T = drainage_time(c, h, alpha, permeability(c, m, chi));
-  const Real drain = (drained(c, p, rho, chi) - sigma) / T;
+  const Real T = drainage_time(c, h, alpha, permeability(c, m, chi)) / (1.0 + 3.0 * b);
+  const Real hydrostatic = drained(c, p, rho, chi);
+  const Real target = b > 0 ? hydrostatic + b * (std::max<Real>(p, 0.0) - hydrostatic) : hydrostatic;
+  const Real drain = (target - sigma) / T;
   Rates r;
   r.sigma = (gdot > 0 ? gdot * tan_psi(c, m, sigma, gdot) / alpha : 0.0) + drain;
   r.m = m * alpha * drain;
   return r;
 }
+
+// The share of the contact that a bed drains: 1 - B, B its undrained load transfer
+// (Material::load_transfer: the share of a load its pore water takes, 0 for a dry bed).
+inline Real base_drainage(Real load_transfer) { return 1.0 - load_transfer; }
 
 // The pore-pressure ratio of a particle: the share of its pressure the fluid carries.
 inline Real ratio(Real sigma, Real p) { return p > 0 ? std::clamp<Real>(1.0 - sigma / p, 0.0, 1.0) : 0.0; }

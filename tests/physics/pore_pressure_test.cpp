@@ -6,11 +6,18 @@
 // 1100/1650 = 0.667 with Table 1's density. Later the ratio moves with the pressure
 // (undrained loading), the shear (dilatancy) and drainage; the earlier model's constant
 // ratio (cases/usgs_gate_release_noslip.yaml) stays 0.95.
+//
+// The pass takes each column's base from the static bed in it: three columns, a debris
+// particle in each, over nothing (the floor), over a dry bed (b = 1) and over a bed whose
+// pore water takes half a load (B = 0.5: S = 0.825 with rho_w / rho_0 = 1000 / 1650 and
+// equal sound speeds), each particle's sigma' moves by dt times the rates with that b.
+#include "physics/pore_pressure_pass.hpp"
 #include "sim_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace df {
 namespace {
@@ -95,6 +102,53 @@ TEST(PorePressure, SegregationCarriesCoarseGrainsToTheFront) {
   Simulation<2> sim0(off);
   for (int k = 0; k < 10; ++k) sim0.step();
   for (std::size_t i = 0; i < sim0.particles().size(); ++i) ASSERT_EQ(sim0.particles().coarse[i], 0.0);
+}
+
+TEST(PorePressure, PassTakesEachColumnsBaseFromItsStaticBed) {
+  Domain<2> dom;
+  dom.lo = Vec<2>(0.0, -0.5);
+  dom.hi = Vec<2>(1.5, 1.0);
+  std::vector<Material> mats(3);
+  mats[0].pore = PorePressureConfig{};
+  for (int k : {1, 2}) {
+    mats[k].bed = true;
+    mats[k].eos = Tait(1650, 30, 7);
+    mats[k].water = Tait(1000, 30, 7);
+    mats[k].lambda_max = 0.98;
+  }
+  mats[1].saturation = 0;      // dry
+  mats[2].saturation = 0.825;  // B = 0.825 x 1000 / 1650 = 0.5
+  ASSERT_NEAR(mats[2].load_transfer(), 0.5, 1e-12);
+  Particles<2> P;
+  const double rho = 2076, dp = 0.05, h = 0.2;
+  for (int c = 0; c < 3; ++c) {
+    const double x = 0.25 + 0.5 * c;  // column c of 0.5 m
+    P.push_back(Vec<2>(x, 0.1), Vec<2>::Zero(), rho, rho * h * 0.5, 0, Phase::Fluid);  // the column's depth h
+    if (c > 0) P.push_back(Vec<2>(x, -0.05), Vec<2>::Zero(), 1650, 1650 * dp * dp, c, Phase::SedimentStatic);
+  }
+  P.resize_derived();
+  const double p = 2000, sigma = 100, dt = 1e-3;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.p[i] = p;
+    P.sigma_eff[i] = sigma;
+    P.solid_frac[i] = 0.61;
+  }
+  std::vector<Real> depth;
+  pore_pressure_pass(P, mats, dom, dp, dt, depth);
+  const double bs[] = {0.0, 1.0, 0.5};  // b of columns 0, 1, 2
+  int seen = 0;
+  double after[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != Phase::Fluid) continue;
+    const int c = static_cast<int>(P.x[i][0] / 0.5);
+    const pore::Rates r = pore::rates(*mats[0].pore, sigma, 0.61, p, rho, 0.0, h, 0.0, bs[c]);
+    EXPECT_NEAR(P.sigma_eff[i], sigma + dt * r.sigma, 1e-12 * sigma) << "column " << c;
+    after[c] = P.sigma_eff[i];
+    ++seen;
+  }
+  EXPECT_EQ(seen, 3);
+  EXPECT_GT(after[1], after[2]);  // the dry bed's column drains the fastest, the floor's the slowest
+  EXPECT_GT(after[2], after[0]);
 }
 
 }  // namespace

@@ -45,6 +45,28 @@ TEST(PorePressure, DrainageRelaxesTowardHydrostaticOverTheFirstMode) {
   EXPECT_GT(r.m, 0.0);
 }
 
+TEST(PorePressure, DryBedDrainsTheLayerAtBothFacesTowardNoPorePressure) {
+  // over a base that drains the share b of the contact (a dry bed: b = 1 - B = 1) the layer
+  // drains at both faces, the first mode h^2 alpha mu_f / (pi^2 k) = T / 4 = 46.5 s, and
+  // toward sigma' = p (free drainage); b = 0.5 halfway: T / 2.5 toward the mean of the two
+  const double p = 2000, rho = 2076, h = 0.2, m = 0.61, sigma = 100;
+  const double drained = (1 - 1100 / rho) * p;
+  const double alpha = 0.03 / (m * (sigma + 1000));
+  const double k = 2.5e-11 * std::exp((0.6 - m) / 0.04);
+  const double T = 4 * h * h * alpha * 0.005 / (M_PI * M_PI * k);
+  const pore::Rates dry = pore::rates(sgm, sigma, m, p, rho, 0.0, h, 0.0, 1.0);
+  EXPECT_NEAR(dry.sigma, (p - sigma) / (T / 4), 1e-9 * dry.sigma);
+  EXPECT_NEAR(dry.m, m * alpha * (p - sigma) / (T / 4), 1e-12);
+  const pore::Rates half = pore::rates(sgm, sigma, m, p, rho, 0.0, h, 0.0, 0.5);
+  EXPECT_NEAR(half.sigma, (0.5 * (drained + p) - sigma) / (T / 2.5), 1e-9 * half.sigma);
+  // b = 0, the flume's floor: as before, bit for bit
+  const pore::Rates floor = pore::rates(sgm, sigma, m, p, rho, 0.0, h, 0.0, 0.0);
+  EXPECT_EQ(floor.sigma, pore::rates(sgm, sigma, m, p, rho, 0.0, h).sigma);
+  // b is 1 - B, B the share of a load the bed's pore water takes
+  EXPECT_DOUBLE_EQ(pore::base_drainage(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(pore::base_drainage(0.98), 1.0 - 0.98);
+}
+
 TEST(PorePressure, RatioIsTheFluidsShareOfThePressure) {
   EXPECT_DOUBLE_EQ(pore::ratio(500.0, 2000.0), 0.75);
   EXPECT_DOUBLE_EQ(pore::ratio(0.0, 2000.0), 1.0);
