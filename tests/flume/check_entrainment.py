@@ -3,15 +3,15 @@
 The cases are the gate release's model (Coulomb bed with Voellmy's resistance, the
 evolving pore pressure, erosion decided by stress, the paper's softening rule). Checked,
 the paper's findings (its Fig. 6 and section 4) that hold at this resolution:
-  - the front over the wet bed is ahead of the rigid-bed and the dry-bed fronts;
+  - the front over the wet bed is ahead of the rigid-bed front, which is ahead of the
+    dry-bed front (the dry bed drains the flow's base: docs/model.md, "Over a bed that
+    drains"; the dry-rigid margin is 3.9 m here, 1.8 m at dp 0.05 and 18 m at dp 0.03,
+    docs/validation.md, "Rigid, dry and wet beds": the order holds at the three, its
+    size is not converged);
   - the wet bed is eroded over at least its upstream half ("the flow entrained almost
     all the bed sediment in the upstream"), the dry bed only over its first metres
     (less than 20 m; the paper: 6-15 m);
   - the wet bed is entrained more than the dry bed.
-Not checked here: dry behind rigid. At dp = 0.1 the 12 cm bed is one particle layer and
-the dry front runs 5.5 m ahead of the rigid one; at dp = 0.03 (four layers) it is 4.2 m
-behind, the paper's ordering (docs/validation.md, "Rigid, dry and wet beds"; about 30
-minutes a bed, too long for the default test run). It is printed for the record.
 """
 import csv
 import sys
@@ -33,7 +33,9 @@ for name, r in [("dry bed", dry), ("wet bed", wet)]:
 failures = []
 if not wet["front_x"] > rigid["front_x"]:
     failures.append("the wet-bed front is not ahead of the rigid-bed front")
-print("dry - rigid front: %+.1f m (not checked at this dp)" % (dry["front_x"] - rigid["front_x"]))
+print("dry - rigid front: %+.1f m" % (dry["front_x"] - rigid["front_x"]))
+if not dry["front_x"] < rigid["front_x"]:
+    failures.append("the dry-bed front is not behind the rigid-bed front")
 if not dry["front_x"] < wet["front_x"]:
     failures.append("the dry-bed front is not behind the wet-bed front")
 if not wet["eroded_length"] > 0.5 * BED_LENGTH:
