@@ -29,8 +29,8 @@ materials:
     n: 1
     yield: {criterion: drucker_prager, phi: 40, cohesion: 1}
     mu_max: 10000
-    # the wet case's bed at S = 0 (no pore pressure: nothing to soften)
-    # S = 0: the flow that overrides it drains into its open pores (docs/model.md, "Over a bed that drains")
+    # the wet case's bed at S = 0: no pore pressure (nothing to soften), and the flow that
+    # overrides it drains into its open pores (docs/model.md, "Over a bed that drains")
     sediment: {saturation: 0, saturated_density: 1750, lambda_max: 0.98, water: {sound_speed: 180},
                softening: with_debris}
 time:

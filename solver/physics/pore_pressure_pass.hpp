@@ -31,25 +31,26 @@ void pore_pressure_pass(Particles<D>& P, const std::vector<Material>& materials,
     const PorePressureConfig& c = *materials[k].pore;
     const FlowColumns<D> cols(domain, c.column);
     depth.assign(cols.size(), 0.0);
-    std::vector<Real> bed(cols.size(), 0.0), drained_bed(cols.size(), 0.0);  // static bed volume, times b
+    // each column's static bed volume, and its volume times 1 - B, then divided: b
+    std::vector<Real> bed(cols.size(), 0.0), b(cols.size(), 0.0);
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (moves(P.phase[i])) depth[cols.of(P.x[i])] += P.mass[i] / P.rho[i];
       if (P.phase[i] == Phase::SedimentStatic) {
         const std::size_t col = cols.of(P.x[i]);
         const Real V = P.mass[i] / P.rho[i];
         bed[col] += V;
-        drained_bed[col] += V * drains[P.material[i]];
+        b[col] += V * drains[P.material[i]];
       }
     }
     for (Real& d : depth) d /= cols.area();
+    for (std::size_t col = 0; col < b.size(); ++col) b[col] = bed[col] > 0 ? b[col] / bed[col] : 0.0;
     for_each_particle(P.size(), [&](std::size_t i) {
       if (P.material[i] != k || !moves(P.phase[i])) return;
       const std::size_t col = cols.of(P.x[i]);
       const Real h = std::max(depth[col], dp);
       const Real p = std::max<Real>(P.p[i], 0.0);
-      const Real b = bed[col] > 0 ? drained_bed[col] / bed[col] : 0.0;
       const pore::Rates r =
-          pore::rates(c, P.sigma_eff[i], P.solid_frac[i], p, P.rho[i], P.v[i].norm(), h, P.coarse[i], b);
+          pore::rates(c, P.sigma_eff[i], P.solid_frac[i], p, P.rho[i], P.v[i].norm(), h, P.coarse[i], b[col]);
       // only sigma' >= 0 is held: a dip of p (noise, the free surface) must not cut it for
       // good; the ratio 1 - sigma'/p is clamped to [0, 1] where it is used
       P.sigma_eff[i] = std::max<Real>(P.sigma_eff[i] + dt * r.sigma, 0.0);

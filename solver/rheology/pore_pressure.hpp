@@ -108,7 +108,7 @@ inline Rates rates(const PorePressureConfig& c, Real sigma, Real m, Real p, Real
   const Real gdot = 2.0 * u / h;
   const Real T = drainage_time(c, h, alpha, permeability(c, m, chi)) / (1.0 + 3.0 * b);
   const Real hydrostatic = drained(c, p, rho, chi);
-  const Real target = b > 0 ? hydrostatic + b * (std::max<Real>(p, 0.0) - hydrostatic) : hydrostatic;
+  const Real target = hydrostatic + b * (std::max<Real>(p, 0.0) - hydrostatic);  // exactly hydrostatic at b = 0
   const Real drain = (target - sigma) / T;
   Rates r;
   r.sigma = (gdot > 0 ? gdot * tan_psi(c, m, sigma, gdot) / alpha : 0.0) + drain;
