@@ -55,6 +55,7 @@ diagnostics:
   gauges: [2, 32, 66, 90]
   gauge_width: 1.0
   centre_half_width: 0.25
+  front_depth: 0.01                      # front_h_x: the front by thickness (1 cm over the 1 m window, as the arrivals)
   bed_cell: 0.5
 geometry:
   - flume: {upstream: -4.8, bend: 78, radius: 10, slope: 31, end_slope: 2.5, runout: 15,

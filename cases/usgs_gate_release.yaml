@@ -57,6 +57,7 @@ diagnostics:
   reaches: [0, 32, 66]                   # volume_behind_0: what the hopper still holds
   gauge_width: 1.0
   centre_half_width: 0.25
+  front_depth: 0.01                      # front_h_x: the front by thickness (1 cm over the 1 m window, as the arrivals)
 geometry:
   - flume: {upstream: -4.8, bend: 78, radius: 10, slope: 31, end_slope: 2.5, runout: 15,
             width: 2.0, wall_height: 1.6, layers: 3}

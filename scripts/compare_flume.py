@@ -11,7 +11,8 @@ modelled side by side:
     to 10 s after it);
   - the mean thickness over the 3 s after arrival (measured and modelled each after its
     own), which a train of pulses moves less than it moves the peak;
-  - the front's position at 4, 6, 8 and 10 s;
+  - the front's position at 4, 6, 8 and 10 s (front_x, and front_h_x, the front by
+    thickness, where the run has it: diagnostics.front_depth);
   - the basal pore-pressure ratio p_b/sigma in each of the four seconds after arrival
     (measured and modelled each after its own arrival: the mean of pbed over the mean of
     sigma in the second), where the run has the columns sigma_<x> and pbed_<x>, and
@@ -166,6 +167,8 @@ def smooth(t, y, width):
 def member_columns(run):
     rows = read_run(run)
     cols = {"time": column(rows, "time"), "front_x": column(rows, "front_x")}
+    if "front_h_x" in rows[0]:  # the front by thickness (diagnostics.front_depth)
+        cols["front_h_x"] = column(rows, "front_h_x")
     for x in GAUGES:
         name = "h_%d" % x
         if name not in rows[0]:
@@ -195,7 +198,7 @@ def ensemble_columns(runs):
 def compare(run, data_dir, width, cols=None):
     cols = cols if cols is not None else member_columns(run)
     t = cols["time"]
-    out = {"run": run, "t": t, "front": cols["front_x"], "gauges": {}, "smooth": width,
+    out = {"run": run, "t": t, "front": cols["front_x"], "front_h": cols.get("front_h_x"), "gauges": {}, "smooth": width,
            "reaches": sorted((float(k[len(REACH_PREFIX):]), cols[k]) for k in cols if k.startswith(REACH_PREFIX))}
     for x in GAUGES:
         h = smooth(t, cols["h_%d" % x], width)
@@ -244,6 +247,9 @@ def report(results):
         fronts = [(T, interp(r["t"], r["front"], T)) for T in FRONT_TIMES if T <= r["t"][-1]]
         if fronts:
             lines.append("  front: " + ", ".join("%.1f m at %g s" % (xf, T) for T, xf in fronts))
+        if r["front_h"] is not None and fronts:
+            lines.append("  front by thickness (front_h_x): " + ", ".join(
+                "%.1f m at %g s" % (interp(r["t"], r["front_h"], T), T) for T, _ in fronts))
         if r["reaches"]:
             times = [T for T in REACH_TIMES if T <= r["t"][-1]]
             last, total = r["reaches"][-1][0], r["reaches"][-1][1][0]

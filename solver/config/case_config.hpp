@@ -170,6 +170,9 @@ struct DiagnosticsConfig {
   Real gauge_width = 0;          // window along x (m); 0 = 4 dp
   Real centre_half_width = 0;    // 3-D: window across the channel centre y = centre_y; 0 = 4 dp
   Real centre_y = 0;
+  // > 0: front_h_x, the furthest flowing particle with at least this flow thickness (m)
+  // over the gauge window behind it (diagnostics/flow_diagnostics.cpp); 0 = not written
+  Real front_depth = 0;
 };
 
 // Initial positions of the moving particles displaced by a seeded pseudo-random amount,

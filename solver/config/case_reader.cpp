@@ -274,6 +274,7 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
     dc.gauge_width = d.real("gauge_width", 0.0, Range::non_negative());
     dc.centre_half_width = d.real("centre_half_width", 0.0, Range::non_negative());  // 3-D only
     dc.centre_y = d.real("centre_y", 0.0);
+    dc.front_depth = d.real("front_depth", 0.0, Range::non_negative());
     d.finish();
   }
 

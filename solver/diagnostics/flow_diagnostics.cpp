@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace df {
@@ -124,6 +125,32 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
     for (std::size_t i = 0; i < n; ++i)
       if (flowing(i) && P.x[i][0] < xr) volume += P.mass[i] / P.rho[i];
     add(gauge_name("volume_behind", xr).c_str(), volume);
+  }
+  // front_h_x: the furthest flowing particle with at least front_depth of flow (volume per
+  // area) over the gauge window behind it, (x - gauge_width, x], in 3-D within the centre
+  // band: the front by the flow's thickness, which a tip of a few particles does not move
+  // (front_x counts particles, so what it sees of a thin tip grows as dp falls). Serial,
+  // over the particles sorted by x: it does not depend on the thread count.
+  if (cfg.front_depth > 0) {
+    const Real w = cfg.gauge_width > 0 ? cfg.gauge_width : 4 * dp;
+    const Real band = cfg.centre_half_width > 0 ? cfg.centre_half_width : 4 * dp;
+    const Real need = cfg.front_depth * (D == 3 ? w * 2 * band : w);
+    std::vector<std::pair<Real, Real>> xv;  // (x, V) of the flowing particles in the band
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!flowing(i)) continue;
+      if constexpr (D == 3)
+        if (std::abs(P.x[i][1] - cfg.centre_y) >= band) continue;
+      xv.emplace_back(P.x[i][0], P.mass[i] / P.rho[i]);
+    }
+    std::sort(xv.begin(), xv.end());
+    Real front_h = std::numeric_limits<Real>::quiet_NaN(), volume = 0;
+    std::size_t tail = 0;
+    for (std::size_t k = 0; k < xv.size(); ++k) {
+      volume += xv[k].second;
+      while (xv[tail].first <= xv[k].first - w) volume -= xv[tail++].second;
+      if (volume >= need) front_h = xv[k].first;
+    }
+    add("front_h_x", front_h);
   }
   return d;
 }

@@ -104,6 +104,34 @@ inline void common_pair_terms(std::size_t n, const Real* __restrict F, const Rea
     pressure[k] = -m[k] * (p_i + p[k]) * inv_rho_i * irho[k];  // terms::pressure
   }
 }
+
+// terms::diffusion, less Fourtakas' rho^H_ji, for the n pairs of the batch (out.rho,
+// out.mass and out.inv_rho gathered)
+template <int D>
+inline void diffusion_terms(std::size_t n, const NeighbourBatch<D>& b, const ForcePairInputs<D>& in,
+                            ForcePairs<D>& out) {
+  const Real* __restrict F = b.F.data();
+  const Real* __restrict r2 = b.r2.data();
+  const Real* rx = b.r[0].data();
+  const Real* ry = b.r[1].data();
+  const Real* rz = b.r[D - 1].data();
+  const Real* __restrict m = out.mass.data();
+  const Real* __restrict irho = out.inv_rho.data();
+  const Real* __restrict rho = out.rho.data();
+  const Real rho_i = in.rho_i, eta2 = in.eta2, dhc = in.delta_h_c0, rho0_c2 = in.rho0_c2;
+  Real gh[D];
+  for (int a = 0; a < D; ++a) gh[a] = in.fourtakas ? in.g_hydro[a] : 0.0;
+  Real* __restrict diffusion = out.diffusion.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    Real drho_ji = rho[k] - rho_i;
+    if (in.fourtakas) {
+      Real gr = gh[0] * -rx[k] + gh[1] * -ry[k];
+      if constexpr (D == 3) gr += gh[2] * -rz[k];
+      drho_ji -= rho0_c2 * gr;
+    }
+    diffusion[k] = 2.0 * dhc * drho_ji * (-F[k] * r2[k]) / (r2[k] + eta2) * (m[k] * irho[k]);
+  }
+}
 }  // namespace detail
 
 template <int D>
@@ -154,22 +182,8 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
                                      r2, out.grad[0].data(), out.grad[1].data(), nullptr, out.continuity.data(),
                                      out.mu.data(), out.pressure.data(), in.rho_i, in.inv_rho_i, in.p_i, in.h, in.eta2);
   const Real* __restrict mu = out.mu.data();
-  const Real rho_i = in.rho_i, inv_rho_i = in.inv_rho_i, eta2 = in.eta2;
-  if (in.delta_h_c0 != 0) {
-    const Real dhc = in.delta_h_c0, rho0_c2 = in.rho0_c2;
-    Real gh[D];
-    for (int a = 0; a < D; ++a) gh[a] = in.fourtakas ? in.g_hydro[a] : 0.0;
-    Real* __restrict diffusion = out.diffusion.data();
-    for (std::size_t k = 0; k < n; ++k) {  // terms::diffusion, less Fourtakas' rho^H_ji
-      Real drho_ji = rho[k] - rho_i;
-      if (in.fourtakas) {
-        Real gr = gh[0] * -rx[k] + gh[1] * -ry[k];
-        if constexpr (D == 3) gr += gh[2] * -rz[k];
-        drho_ji -= rho0_c2 * gr;
-      }
-      diffusion[k] = 2.0 * dhc * drho_ji * (-F[k] * r2[k]) / (r2[k] + eta2) * (m[k] * irho[k]);
-    }
-  }
+  const Real rho_i = in.rho_i, inv_rho_i = in.inv_rho_i;
+  if (in.delta_h_c0 != 0) detail::diffusion_terms<D>(n, b, in, out);
   if (in.minus_alpha_c != 0) {
     const Real mac = in.minus_alpha_c;
     Real* __restrict artificial = out.artificial.data();
@@ -191,6 +205,47 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
       for (std::size_t k = 0; k < n; ++k)  // terms::laminar_viscosity's factor
         viscous[k] = m[k] * 4.0 * nu * F[k] * r2[k] / ((rho_i + rho[k]) * (r2[k] + e2));
   }
+}
+
+// What (1.1) and the density diffusion take of the batch, and nothing else: the gather of
+// the neighbours' velocity, density, mass and phase, the kernel gradient, the continuity
+// and the diffusion terms, each the very expression force_pairs computes (so a density
+// pass summed from these is bit for bit one summed from force_pairs). The leapfrog's
+// density rate after its kick (density_rate_pass) takes it.
+template <int D>
+void density_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForcePairInputs<D>& in,
+                   ForcePairs<D>& out) {
+  const std::size_t n = b.n;
+  out.reserve(b.j.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t j = b.j[k];
+    const Vec<D>& vj = P.v[j];
+    for (int a = 0; a < D; ++a) out.v[a][k] = in.vi[a] - vj[a];
+    out.rho[k] = P.rho[j];
+    out.inv_rho[k] = P.inv_rho[j];
+    out.mass[k] = P.mass[j];
+    out.phase[k] = P.phase[j];
+    out.same_material[k] = P.material[j] == in.material_i;
+  }
+  const Real* __restrict F = b.F.data();
+  const Real* __restrict m = out.mass.data();
+  const Real* __restrict irho = out.inv_rho.data();
+  const Real* __restrict vx = out.v[0].data();
+  const Real* __restrict vy = out.v[1].data();
+  const Real* __restrict vz = out.v[D - 1].data();
+  const Real* rx = b.r[0].data();
+  const Real* ry = b.r[1].data();
+  const Real* rz = b.r[D - 1].data();
+  Real* __restrict continuity = out.continuity.data();
+  const Real rho_i = in.rho_i;
+  for (std::size_t k = 0; k < n; ++k) {  // terms::continuity, as common_pair_terms computes it
+    const Real g0 = F[k] * rx[k], g1 = F[k] * ry[k];
+    Real v_g = vx[k] * g0 + vy[k] * g1;
+    if constexpr (D == 3) v_g += vz[k] * (F[k] * rz[k]);
+    const Real V_j = m[k] * irho[k];
+    continuity[k] = rho_i * V_j * v_g;
+  }
+  if (in.delta_h_c0 != 0) detail::diffusion_terms<D>(n, b, in, out);
 }
 
 // grad u_i = sum_j V_j (u_j - u_i) (x) grad_i W_ij over the batch, in its order: bit for bit

@@ -287,7 +287,7 @@ void density_rate_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wen
     static thread_local ForcePairs<D> pairs;
     nlist.gather(i, P.x, batch);
     batch.gradient_factors(kernel);
-    force_pairs(P, batch, pass.of_particle(P, i, materials[P.material[i]]), pairs);
+    density_pairs(P, batch, pass.of_particle(P, i, materials[P.material[i]]), pairs);
     const bool mobile_i = moves(P.phase[i]), diffuses = pass.diffuses(P.phase[i]);
     Real drho = 0;
     for (std::size_t k = 0; k < batch.n; ++k)

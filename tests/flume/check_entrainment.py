@@ -26,10 +26,12 @@ def at(run, t):
 
 
 rigid, dry, wet = (at(r, 10.0) for r in sys.argv[1:4])
-print("t = 10 s       front (m)   entrained (m^2/m)   eroded length (m)")
-print("rigid bed     %8.1f" % rigid["front_x"])
-for name, r in [("dry bed", dry), ("wet bed", wet)]:
-    print("%-12s  %8.1f   %12.2f   %17.1f" % (name, r["front_x"], r["entrained_volume"], r["eroded_length"]))
+print("t = 10 s       front (m)   by thickness (m)   entrained (m^2/m)   eroded length (m)")
+for name, r in [("rigid bed", rigid), ("dry bed", dry), ("wet bed", wet)]:
+    line = "%-12s  %8.1f   %16.1f" % (name, r["front_x"], r.get("front_h_x", float("nan")))
+    if name != "rigid bed":
+        line += "   %17.2f   %17.1f" % (r["entrained_volume"], r["eroded_length"])
+    print(line)
 failures = []
 if not wet["front_x"] > rigid["front_x"]:
     failures.append("the wet-bed front is not ahead of the rigid-bed front")

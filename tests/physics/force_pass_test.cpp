@@ -4,7 +4,7 @@
 // particle, bit for bit, on flows in motion: two fluids of different viscosity and sound
 // speed (laminar and Monaghan's terms, the multi-material paths), the dam break (one
 // material, Fourtakas' diffusion) and a viscoplastic bed strip (Morris' term, walls'
-// no-slip velocity).
+// no-slip velocity); and the leapfrog's density-rate pass against the force pass's drho/dt.
 #include "physics/force_pass.hpp"
 #include "setup/initial_state.hpp"
 #include "sim_support.hpp"
@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 namespace df {
 namespace {
@@ -107,6 +108,21 @@ void expect_pass_matches_reference(const CaseConfig& cfg, int steps) {
   }
   EXPECT_EQ(differ, 0u) << "of " << P.size() << " particles";
   EXPECT_GT(moving, P.size() / 10);  // a flow in motion, not a state at rest
+
+  // the leapfrog's density-rate pass (physics/force_pairs.hpp's density_pairs) sums the
+  // same (1.1) and diffusion as the force pass, bit for bit
+  Particles<D> Q = P;
+  for (auto& d : Q.drho) d = std::numeric_limits<Real>::quiet_NaN();
+  density_rate_pass(Q, sim.neighbours(), sim.kernel(), sim.materials(), cfg.numerics, set.eta2, g, sim.domain());
+  std::size_t rates_differ = 0, nonzero = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    nonzero += P.drho[i] != 0;
+    if (std::memcmp(&P.drho[i], &Q.drho[i], sizeof(Real)) != 0 && rates_differ++ < 3)
+      ADD_FAILURE() << "particle " << i << ": density-rate pass " << Q.drho[i] << " against the force pass's "
+                    << P.drho[i];
+  }
+  EXPECT_EQ(rates_differ, 0u) << "of " << P.size() << " particles";
+  EXPECT_GT(nonzero, P.size() / 10);
 }
 
 TEST(ForcePass, BatchedIsOnePairAtATimeTwoFluids2D) {

@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -111,6 +113,57 @@ TEST(FlowGauges, EffectiveStressIsTakenAtTheBedAlongTheColumnsProfile) {
                 sigma, column(d, "pbed_2"), expect);
     EXPECT_NEAR(column(d, "sigma_2"), sigma, 1e-9 * sigma);
     EXPECT_NEAR(column(d, "pbed_2"), expect, 1e-9 * sigma) << f.name;
+  }
+}
+
+// The front by the flow's thickness (diagnostics.front_depth; front_h_x): a body 0.2 m
+// thick (4 rows of dp 0.05 m over x = 0-2 m, 2076 kg/m^3) with a tip of lone particles
+// at x = 2.3, 2.8, ..., 4.8 m (one 0.05 x 0.05 m^2 particle every 0.5 m: 5 mm of flow
+// over a 1 m window). With a 1 m window and a depth of 1 cm, the window behind x = 2.8
+// holds the body's last 4 columns (0.04 m^2 per metre, 4 cm) and the particle at 2.8, the
+// one behind 3.3 only two tip particles (0.005 m^2): front_h_x = 2.8 m, by hand. With 5
+// cm it is 2.3 m (the window behind it holds 14 body columns, 0.14 m^2); with 30 cm,
+// thicker than the body, none (NaN). front_x, which counts flowing neighbours, stops at
+// the body's last column, x = 1.975 m, whatever the depth.
+TEST(FlowGauges, FrontByThicknessIgnoresAThinTip) {
+  const double dp = 0.05, rho = 2076;
+  Domain<2> dom;
+  dom.lo = Vec<2>(-0.5, -0.5);
+  dom.hi = Vec<2>(6.0, 1.0);
+  Particles<2> P;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 40; ++c)
+      P.push_back(Vec<2>((c + 0.5) * dp, (r + 0.5) * dp), Vec<2>::Zero(), rho, rho * dp * dp, 0, Phase::Fluid);
+  for (int k = 0; k < 6; ++k)
+    P.push_back(Vec<2>(2.3 + 0.5 * k, 0.5 * dp), Vec<2>::Zero(), rho, rho * dp * dp, 0, Phase::Fluid);
+  P.resize_derived();
+  const double support = 2 * std::sqrt(2.0) * dp;
+  CellGrid<2> grid(dom, support);
+  std::vector<std::uint32_t> order;
+  grid.sort_order(P.x, order);
+  P.permute(order, true);
+  NeighbourList<2> nlist(dom, support, 0.0);
+  nlist.build(grid, P.x, [](std::size_t) { return false; });
+  std::vector<Material> mats(1);
+  DiagnosticsConfig cfg;
+  cfg.gauge_width = 1.0;
+  {
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -9.81), dp, 0);
+    for (const std::string& name : d.names) EXPECT_NE(name, "front_h_x") << "written with front_depth 0";
+  }
+  struct Expect {
+    double depth, front_h;
+  };
+  for (const Expect e : {Expect{0.01, 2.8}, Expect{0.05, 2.3}, Expect{0.3, std::nan("")}}) {
+    cfg.front_depth = e.depth;
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -9.81), dp, 0);
+    std::printf("front_depth %.2f m: front_h_x %.4f m (expected %.4f), front_x %.4f m\n", e.depth,
+                column(d, "front_h_x"), e.front_h, column(d, "front_x"));
+    if (std::isnan(e.front_h))
+      EXPECT_TRUE(std::isnan(column(d, "front_h_x"))) << "depth " << e.depth;
+    else
+      EXPECT_DOUBLE_EQ(column(d, "front_h_x"), e.front_h) << "depth " << e.depth;
+    EXPECT_DOUBLE_EQ(column(d, "front_x"), 39.5 * dp);
   }
 }
 
