@@ -8,9 +8,10 @@
 # on the depth-averaged speed (xi), the debris's pore pressure evolving by D-Claw's
 # dilatancy and drainage with George & Iverson's (2014) measured SGM values, the coarse
 # grains' segregation to the front (Gray & Kokelaar's beta), Table 1's viscosity. Two
-# fitted parameters, xi and beta, fitted together once at dp 0.025. The arrivals at dp
-# 0.1, 0.05 and 0.025: 3.72 s at 32 m at all three, 6.62 / 6.62 / 6.82 s at 66 m
-# (docs/validation.md, "Gate release against the gauges").
+# fitted parameters, xi and beta, fitted together once at dp 0.025 (with the symplectic
+# scheme, which the case ran until 2026-12-24). The arrivals at dp 0.1, 0.05 and 0.025:
+# 3.72 / 3.70 / 3.74 s at 32 m, 6.72 / 6.68 / 6.84 s at 66 m (docs/validation.md, "Gate
+# release against the gauges").
 #
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw
@@ -42,7 +43,11 @@ time:
   output_interval: 0.5
 numerics:
   cfl: 0.2
-  integrator: symplectic                 # Verlet is unstable in the viscous plug at fine dp (docs/model.md)
+  # one evaluation a step: the leapfrog (Verlet is unstable in the viscous plug at fine dp)
+  # and the rheology from the force pass's own pairs; within 0.5 % of the symplectic
+  # scheme's arrivals at dp 0.025, 1.6 times faster (docs/validation.md, docs/model.md)
+  integrator: leapfrog
+  rheology_update: lagged
   expected_max_speed: 12
   viscosity: {model: laminar}
   boundary: extrapolated                 # wall pressure from the flow (docs/model.md, "Walls")

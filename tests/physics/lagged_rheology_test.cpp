@@ -76,7 +76,8 @@ TEST(LaggedRheology, ForcePassGradientIsTheRheologyPassOnesNoSlipWallsAndStaticB
 
 TEST(LaggedRheology, ForcePassGradientIsTheRheologyPassOnesCoulombWalls) {
   // the gate release at dp 0.2, the doors open (t = 0.9 s): free-slip Coulomb walls, pore pressure
-  gathered_gradient_matches("cases/usgs_gate_release.yaml", {"dp=0.2"}, 2500);
+  gathered_gradient_matches("cases/usgs_gate_release.yaml",
+                            {"dp=0.2", "numerics.integrator=symplectic", "numerics.rheology_update=current"}, 2500);
 }
 
 TEST(LaggedRheology, SameAtOneAndTwoThreadsAndItsFieldsCarried) {
@@ -102,7 +103,8 @@ TEST(LaggedRheology, SameAtOneAndTwoThreadsAndItsFieldsCarried) {
 }
 
 TEST(LaggedRheology, RefusesACheckpointWithoutItsFields) {
-  const CaseConfig current = test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2"});
+  const CaseConfig current =
+      test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2", "numerics.rheology_update=current"});
   Simulation<2> sim(current);
   for (int k = 0; k < 10; ++k) sim.step();
   const SolverState s = sim.save_state();

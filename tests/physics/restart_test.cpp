@@ -74,17 +74,23 @@ TEST(Restart, BitwiseEquivalentViscoplasticWetBed) {
 }
 
 TEST(Restart, BitwiseEquivalentAcrossAGateRelease) {
-  restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2"}, 3000);  // stops at 0.7 s, the doors half open
+  // the symplectic scheme with the rheology pass (the entrainment cases' numerics; the
+  // gate release's until 2026-12-24); stops at 0.7 s, the doors half open
+  restart_matches("cases/usgs_gate_release.yaml",
+                  {"dp=0.2", "numerics.integrator=symplectic", "numerics.rheology_update=current"}, 3000);
 }
 
 TEST(Restart, BitwiseEquivalentLeapfrog) {
-  // the checkpoint holds the half-step velocities the leapfrog carries
-  restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.integrator=leapfrog"}, 3000);
+  // the case's own numerics (leapfrog, lagged rheology): the checkpoint holds the
+  // half-step velocities the leapfrog carries and the lagged mu_eff and lambda
+  restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2"}, 3000);
 }
 
 TEST(Restart, BitwiseEquivalentLaggedRheology) {
-  // the checkpoint holds the lagged mu_eff and lambda the next force pass takes
-  restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.rheology_update=lagged"}, 3000);
+  // the lagged rheology with the symplectic scheme: the lagged mu_eff and lambda the next
+  // force pass takes, between two evaluations a step
+  restart_matches("cases/usgs_gate_release.yaml",
+                  {"dp=0.2", "numerics.integrator=symplectic", "numerics.rheology_update=lagged"}, 3000);
 }
 
 TEST(Restart, BitwiseEquivalentWithTheCellWalk) {

@@ -67,10 +67,9 @@ TEST(ThreadDeterminism, ViscoplasticBedStrip2D) {
 }
 
 TEST(ThreadDeterminism, LeapfrogGateRelease2D) {
-  // the leapfrog's density-rate pass: Coulomb bed, evolving pore pressure, Voellmy's columns
-  expect_identical<2>(
-      test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2", "numerics.integrator=leapfrog"}),
-      1500);
+  // the case's numerics, the leapfrog's density-rate pass and the lagged rheology: Coulomb
+  // bed, evolving pore pressure, segregation, Voellmy's columns
+  expect_identical<2>(test::load_case(test::source_path("cases/usgs_gate_release.yaml"), {"dp=0.2"}), 1500);
 }
 
 TEST(ThreadDeterminism, DamBreak3D) {
