@@ -105,6 +105,20 @@ inline void common_pair_terms(std::size_t n, const Real* __restrict F, const Rea
   }
 }
 
+// Neighbour j's share of what (1.1) and the diffusion take, into entry k: v_i - v_j,
+// rho_j, 1/rho_j, m_j, its phase, and whether it is of i's material.
+template <int D>
+inline void gather_density_inputs(const Particles<D>& P, std::uint32_t j, std::size_t k, const ForcePairInputs<D>& in,
+                                  ForcePairs<D>& out) {
+  const Vec<D>& vj = P.v[j];
+  for (int a = 0; a < D; ++a) out.v[a][k] = in.vi[a] - vj[a];
+  out.rho[k] = P.rho[j];
+  out.inv_rho[k] = P.inv_rho[j];
+  out.mass[k] = P.mass[j];
+  out.phase[k] = P.phase[j];
+  out.same_material[k] = P.material[j] == in.material_i;
+}
+
 // terms::diffusion, less Fourtakas' rho^H_ji, for the n pairs of the batch (out.rho,
 // out.mass and out.inv_rho gathered)
 template <int D>
@@ -141,13 +155,8 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
   for (std::size_t k = 0; k < n; ++k) {  // the gather
     const std::uint32_t j = b.j[k];
     const Vec<D>& vj = P.v[j];
-    for (int a = 0; a < D; ++a) out.v[a][k] = in.vi[a] - vj[a];
-    out.rho[k] = P.rho[j];
-    out.inv_rho[k] = P.inv_rho[j];
-    out.mass[k] = P.mass[j];
+    detail::gather_density_inputs(P, j, k, in, out);
     out.p[k] = P.p[j];
-    out.phase[k] = P.phase[j];
-    out.same_material[k] = P.material[j] == in.material_i;
     if (in.viscous_velocity) {  // selects, not branches (a wall's mu_i + mu_i is its 2 mu_i exactly)
       const bool mobile_j = moves(out.phase[k]);
       const Vec<D>& shown = mobile_j || !in.wall_velocity ? vj : P.v_wall[j];
@@ -217,16 +226,7 @@ void density_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const Forc
                    ForcePairs<D>& out) {
   const std::size_t n = b.n;
   out.reserve(b.j.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t j = b.j[k];
-    const Vec<D>& vj = P.v[j];
-    for (int a = 0; a < D; ++a) out.v[a][k] = in.vi[a] - vj[a];
-    out.rho[k] = P.rho[j];
-    out.inv_rho[k] = P.inv_rho[j];
-    out.mass[k] = P.mass[j];
-    out.phase[k] = P.phase[j];
-    out.same_material[k] = P.material[j] == in.material_i;
-  }
+  for (std::size_t k = 0; k < n; ++k) detail::gather_density_inputs(P, b.j[k], k, in, out);
   const Real* __restrict F = b.F.data();
   const Real* __restrict m = out.mass.data();
   const Real* __restrict irho = out.inv_rho.data();

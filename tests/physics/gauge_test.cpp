@@ -31,6 +31,19 @@ double column(const DiagnosticsView& d, const std::string& name) {
   return 0;
 }
 
+// The particles cell-sorted, and their lists (support 2 sqrt(2) dp, no skin).
+NeighbourList<2> sorted_with_lists(Particles<2>& P, const Domain<2>& dom, double dp) {
+  P.resize_derived();
+  const double support = 2 * std::sqrt(2.0) * dp;
+  CellGrid<2> grid(dom, support);
+  std::vector<std::uint32_t> order;
+  grid.sort_order(P.x, order);
+  P.permute(order, true);
+  NeighbourList<2> nlist(dom, support, 0.0);
+  nlist.build(grid, P.x, [](std::size_t) { return false; });
+  return nlist;
+}
+
 TEST(FlowGauges, BasalStressIsTheWeightAndThePorePressureItsShare) {
   const double rho = 2076, g = 9.81, H = 0.4;
   for (const char* dp : {"0.1", "0.05"}) {
@@ -75,14 +88,7 @@ TEST(FlowGauges, EffectiveStressIsTakenAtTheBedAlongTheColumnsProfile) {
   for (int r = 0; r < 8; ++r)
     for (int c = 0; c < 80; ++c)
       P.push_back(Vec<2>((c + 0.5) * dp, (r + 0.5) * dp), Vec<2>::Zero(), rho, rho * dp * dp, 0, Phase::Fluid);
-  P.resize_derived();
-  const double support = 2 * std::sqrt(2.0) * dp;
-  CellGrid<2> grid(dom, support);
-  std::vector<std::uint32_t> order;
-  grid.sort_order(P.x, order);
-  P.permute(order, true);
-  NeighbourList<2> nlist(dom, support, 0.0);
-  nlist.build(grid, P.x, [](std::size_t) { return false; });
+  const NeighbourList<2> nlist = sorted_with_lists(P, dom, dp);
   std::vector<Material> mats(1);
   mats[0].pore = PorePressureConfig{};
   DiagnosticsConfig cfg;
@@ -136,14 +142,7 @@ TEST(FlowGauges, FrontByThicknessIgnoresAThinTip) {
       P.push_back(Vec<2>((c + 0.5) * dp, (r + 0.5) * dp), Vec<2>::Zero(), rho, rho * dp * dp, 0, Phase::Fluid);
   for (int k = 0; k < 6; ++k)
     P.push_back(Vec<2>(2.3 + 0.5 * k, 0.5 * dp), Vec<2>::Zero(), rho, rho * dp * dp, 0, Phase::Fluid);
-  P.resize_derived();
-  const double support = 2 * std::sqrt(2.0) * dp;
-  CellGrid<2> grid(dom, support);
-  std::vector<std::uint32_t> order;
-  grid.sort_order(P.x, order);
-  P.permute(order, true);
-  NeighbourList<2> nlist(dom, support, 0.0);
-  nlist.build(grid, P.x, [](std::size_t) { return false; });
+  const NeighbourList<2> nlist = sorted_with_lists(P, dom, dp);
   std::vector<Material> mats(1);
   DiagnosticsConfig cfg;
   cfg.gauge_width = 1.0;
