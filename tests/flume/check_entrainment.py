@@ -8,7 +8,7 @@ the paper's findings (its Fig. 6 and section 4) that hold at this resolution:
     drains"; the dry-rigid margin is 3.9 m here, 1.8 m at dp 0.05 and 18 m at dp 0.03,
     docs/validation.md, "Rigid, dry and wet beds": the order holds at the three, its
     size is not converged, and at dp 0.02 a tip thinner than 1 cm puts the dry particle
-    front ahead, while its front by thickness, front_h_x, stops near 50 m);
+    front ahead, while its front by thickness, front_h_x, creeps near 50-55 m at 8 s);
   - the wet bed is eroded over at least its upstream half ("the flow entrained almost
     all the bed sediment in the upstream"), the dry bed only over its first metres
     (less than 20 m; the paper: 6-15 m);
