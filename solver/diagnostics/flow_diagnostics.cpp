@@ -59,6 +59,7 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
   add("entrained_volume", entrained);
   add("max_sediment_displacement", max_sediment_disp);
 
+  // the gauges' window along x, and across the channel centre in 3-D (front_h_x's too)
   const Real w = cfg.gauge_width > 0 ? cfg.gauge_width : 4 * dp;
   const Real band = cfg.centre_half_width > 0 ? cfg.centre_half_width : 4 * dp;
   for (const Real xg : cfg.gauges) {
@@ -132,8 +133,6 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
   // (front_x counts particles, so what it sees of a thin tip grows as dp falls). Serial,
   // over the particles sorted by x: it does not depend on the thread count.
   if (cfg.front_depth > 0) {
-    const Real w = cfg.gauge_width > 0 ? cfg.gauge_width : 4 * dp;
-    const Real band = cfg.centre_half_width > 0 ? cfg.centre_half_width : 4 * dp;
     const Real need = cfg.front_depth * (D == 3 ? w * 2 * band : w);
     std::vector<std::pair<Real, Real>> xv;  // (x, V) of the flowing particles in the band
     for (std::size_t i = 0; i < n; ++i) {
