@@ -126,6 +126,10 @@ struct WallConfig {
   // > 0: Voellmy's |u| is the depth-averaged speed of the flow's column of this width (m,
   // along x and y), as in the depth-averaged models; 0: each particle's own slip
   Real turbulence_column = 0;
+  // whether the static bed's surface (phase_change with walls.slip: coulomb) resists with
+  // Voellmy's term too; false: with the sliding material's Coulomb friction alone, the
+  // traction of Iverson's (2012) entrainment balance (docs/model.md, "Erosion decided by stress")
+  bool bed_turbulence = true;
 };
 
 // Stops a run that is blowing up, before it fills the disk with NaNs.

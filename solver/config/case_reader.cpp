@@ -151,12 +151,15 @@ void read_walls(YamlMap& root, CaseConfig& c) {
     wc.turbulence_column = w.real("turbulence_column", 0.0, Range::non_negative());
     if (wc.turbulence_column > 0 && wc.turbulence == 0)
       w.fail("turbulence_column", "only used with turbulence (Voellmy's xi) > 0");
+    wc.bed_turbulence = w.boolean("bed_turbulence", true);
+    if (w.has("bed_turbulence") && wc.turbulence == 0)
+      w.fail("bed_turbulence", "only used with turbulence (Voellmy's xi) > 0");
     if (c.numerics.boundary != BoundaryModel::Extrapolated)
       w.fail("slip",
              "coulomb needs numerics.boundary: extrapolated (the friction's normal stress is the pressure "
              "the flow puts on the wall)");
   } else {
-    for (const char* key : {"friction_angle", "slip_speed", "turbulence", "turbulence_column"})
+    for (const char* key : {"friction_angle", "slip_speed", "turbulence", "turbulence_column", "bed_turbulence"})
       if (w.has(key)) w.fail(key, "only used with slip: coulomb");
   }
   w.finish();

@@ -70,6 +70,7 @@ struct BasalFriction {
   Real slip_speed2 = 1e-4;  // s^2
   Real inv_phi0 = 0;
   Real g_over_xi = 0;  // |g| / xi of the Voellmy resistance, 0 without
+  bool bed_turbulence = true;  // the static bed's surface takes it too (walls.bed_turbulence)
 
   BasalFriction() = default;
   template <int D>
@@ -78,7 +79,8 @@ struct BasalFriction {
         tan_phi(std::tan(w.friction_angle * std::numbers::pi_v<Real> / 180.0)),
         slip_speed2(w.slip_speed * w.slip_speed),
         inv_phi0(on ? 1.0 / friction_normaliser(kernel, dp) : 0.0),
-        g_over_xi(on && w.turbulence > 0 ? gravity / w.turbulence : 0.0) {}
+        g_over_xi(on && w.turbulence > 0 ? gravity / w.turbulence : 0.0),
+        bed_turbulence(w.bed_turbulence) {}
 
   // What a particle gathers over its wall neighbours j for the friction.
   template <int D>

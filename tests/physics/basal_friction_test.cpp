@@ -23,6 +23,12 @@
 // g U^2 / xi exactly, whatever its shear, so its mean speed (not the row on the bed) tends
 // to the same u_t with the same tanh, at every spacing; the row on the bed runs about
 // 0.067 m/s (10 %) slower, so the test tells the two laws apart. Tolerances as above.
+//
+// On a static bed (sediment instead of boundary particles: a Newtonian bed has no phase
+// change, so it stays put) the same layer meets Voellmy's term only with
+// walls.bed_turbulence (the default); without it the traction is the Coulomb friction alone
+// (Iverson's entrainment balance) and the layer accelerates at a, u = a t = 0.996 m/s at
+// 0.5 s, where with the term it approaches u_t, 0.586 m/s. Tolerances as above.
 #include "sim_support.hpp"
 
 #include <gtest/gtest.h>
@@ -107,6 +113,22 @@ TEST(BasalFriction, VoellmyOnTheDepthAveragedSpeedGivesItsTerminalSpeedAtTwoSpac
   EXPECT_NEAR(fine, expected, 0.03 * expected);
   EXPECT_NEAR(fine, coarse, 0.02 * expected);
   EXPECT_LT(basal, 0.95 * expected);  // the slip is not what is braked: the layer shears above it
+}
+
+TEST(BasalFriction, StaticBedResistsWithVoellmyOnlyWithBedTurbulence) {
+  std::vector<std::string> bed = {"geometry.0.kind=sediment", "geometry.0.material=bed",
+                                  "materials.bed={density: 1650, viscosity: 1.0, sediment: {saturation: 0}}",
+                                  "walls.turbulence=10", "walls.turbulence_column=0.3", "time.end=0.5"};
+  double voellmy = 0;
+  const double with = slide("0.02", "20", &voellmy, nullptr, bed);
+  bed.push_back("walls.bed_turbulence=false");
+  const double without = slide("0.02", "20", nullptr, nullptr, bed);
+  const CaseConfig cfg = test::load_case(test::source_path("cases/coulomb_slide_2d.yaml"), {"walls.friction_angle=20"});
+  const double coulomb = expected_acceleration(cfg) * 0.5;
+  std::printf("with Voellmy on the bed %.4f m/s (formula %.4f), without %.4f m/s (a t = %.4f)\n", with, voellmy,
+              without, coulomb);
+  EXPECT_NEAR(with, voellmy, 0.03 * voellmy);
+  EXPECT_NEAR(without, coulomb, 0.03 * coulomb);
 }
 
 TEST(BasalFriction, RougherBedHoldsTheLayer) {

@@ -152,6 +152,9 @@ TEST(CaseReader, ConflictingKeys) {
   expect_error(with("dp: 0.01\n", "dp: 0.01\nwalls: {slip: coulomb, friction_angle: 30, turbulence_column: 0.5}\n"
                                    "numerics: {boundary: extrapolated}\n"),
                R"(walls\.turbulence_column: only used with turbulence \(Voellmy's xi\) > 0)");
+  expect_error(with("dp: 0.01\n", "dp: 0.01\nwalls: {slip: coulomb, friction_angle: 30, bed_turbulence: false}\n"
+                                   "numerics: {boundary: extrapolated}\n"),
+               R"(walls\.bed_turbulence: only used with turbulence \(Voellmy's xi\) > 0)");
   expect_error(with("  - box: {min: [0, 0], max: [0.1, 0.1]}\n",
                     "  - box: {min: [0, 0], max: [0.1, 0.1]}\n    tank: {min: [0, 0], max: [1, 1]}\n"),
                R"(geometry\[1\]\.tank: conflicts with 'box')");
