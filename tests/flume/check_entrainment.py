@@ -33,6 +33,9 @@ for name, r in [("rigid bed", rigid), ("dry bed", dry), ("wet bed", wet)]:
     if name != "rigid bed":
         line += "   %17.2f   %17.1f" % (r["entrained_volume"], r["eroded_length"])
     print(line)
+print("kinetic energy (kJ/m) at 4 / 6 / 8 / 10 s (a measure of the braking that a few-particle tip does not move)")
+for name, run in zip(["rigid bed", "dry bed", "wet bed"], sys.argv[1:4]):
+    print("%-12s  %s" % (name, " / ".join("%.0f" % (at(run, t)["kinetic_energy"] / 1e3) for t in (4, 6, 8, 10))))
 failures = []
 if not wet["front_x"] > rigid["front_x"]:
     failures.append("the wet-bed front is not ahead of the rigid-bed front")
