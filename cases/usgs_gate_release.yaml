@@ -11,7 +11,7 @@
 # fitted parameters, xi and beta, fitted together once at dp 0.025 (with the symplectic
 # scheme, which the case ran until 2026-12-24). The arrivals at dp 0.1, 0.05 and 0.025:
 # 3.72 / 3.70 / 3.74 s at 32 m, 6.72 / 6.68 / 6.84 s at 66 m (docs/validation.md, "Gate
-# release against the gauges").
+# release against the gauges"); dp 0.0125 (2026-12-24): 3.74 / 7.04 s.
 #
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw
