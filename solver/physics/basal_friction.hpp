@@ -69,8 +69,8 @@ struct BasalFriction {
   Real tan_phi = 0;
   Real slip_speed2 = 1e-4;  // s^2
   Real inv_phi0 = 0;
-  Real g_over_xi = 0;  // |g| / xi of the Voellmy resistance, 0 without
-  bool bed_turbulence = true;  // the static bed's surface takes it too (walls.bed_turbulence)
+  Real g_over_xi = 0;      // |g| / xi of the Voellmy resistance, 0 without
+  Real bed_g_over_xi = 0;  // the static bed's surface's: the walls', or 0 (walls.bed_turbulence: false)
 
   BasalFriction() = default;
   template <int D>
@@ -80,7 +80,7 @@ struct BasalFriction {
         slip_speed2(w.slip_speed * w.slip_speed),
         inv_phi0(on ? 1.0 / friction_normaliser(kernel, dp) : 0.0),
         g_over_xi(on && w.turbulence > 0 ? gravity / w.turbulence : 0.0),
-        bed_turbulence(w.bed_turbulence) {}
+        bed_g_over_xi(w.bed_turbulence ? g_over_xi : 0.0) {}
 
   // What a particle gathers over its wall neighbours j for the friction.
   template <int D>
@@ -111,8 +111,9 @@ struct BasalFriction {
   }
 
   // The friction's acceleration of a moving particle with its wall sums, velocity v
-  // relative to the wall, pore-pressure ratio lambda, density rho and friction coefficient
-  // tan_phi_surface (the walls' tan_phi, or a static bed's surface). Where the particle's
+  // relative to the wall, pore-pressure ratio lambda, density rho, and the surface's
+  // friction coefficient tan_phi_surface and Voellmy coefficient g_over_xi_surface (the
+  // walls' tan_phi and g_over_xi, or a static bed's surface's). Where the particle's
   // pore pressure evolves, its effective pressure sigma_eff >= 0 stands in for (1 - lambda)
   // sigma_n: the grains' share of the wall's normal stress is min(sigma', sigma_n), linear
   // in the smooth sigma' (lambda = 1 - sigma'/p with the particle's noisy p would bias it).
@@ -120,7 +121,7 @@ struct BasalFriction {
   // depth-averaged speed), < 0: the particle's own slip. Zero away from walls.
   template <int D>
   Vec<D> acceleration(const Wall<D>& wall, const Vec<D>& v, Real lambda, Real rho, Real tan_phi_surface,
-                      Real sigma_eff, Real speed2 = -1) const {
+                      Real g_over_xi_surface, Real sigma_eff, Real speed2 = -1) const {
     const Real area = wall.g.norm();  // wall area per unit volume, times phi0
     if (area <= 0 || wall.weight <= 0) return Vec<D>::Zero();
     const Vec<D> n = -wall.g / area;  // out of the wall
@@ -128,7 +129,7 @@ struct BasalFriction {
     const Real sigma = normal_stress(wall);  // sigma_n
     const Real effective = sigma_eff >= 0 ? std::min(sigma_eff, sigma) : (1.0 - lambda) * sigma;
     const Real slip2 = slip.squaredNorm();
-    const Real traction = effective * tan_phi_surface + rho * g_over_xi * (speed2 >= 0 ? speed2 : slip2);  // tau_b
+    const Real traction = effective * tan_phi_surface + rho * g_over_xi_surface * (speed2 >= 0 ? speed2 : slip2);  // tau_b
     return -(traction * area * inv_phi0 / rho) / std::sqrt(slip2 + slip_speed2) * slip;
   }
 };

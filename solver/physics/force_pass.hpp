@@ -254,11 +254,11 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             const Real lambda_i = lambda.empty() ? 0.0 : lambda[i];  // none without a viscoplastic material
             const Real speed2 =
                 set.columns ? (*set.column_velocity)[set.columns->of(P.x[i])].squaredNorm() : Real(-1.0);
-            acc += friction.acceleration<D>(wall, vi, lambda_i, rho_i, friction.tan_phi, sigma_eff, speed2);
+            acc += friction.acceleration<D>(wall, vi, lambda_i, rho_i, friction.tan_phi, friction.g_over_xi,
+                                            sigma_eff, speed2);
             const Real tan_bed = mi.surface_tan_phi > 0 ? mi.surface_tan_phi : friction.tan_phi;
-            // on the static bed Voellmy's term only with walls.bed_turbulence (speed2 0: none)
-            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, lambda_i, rho_i, tan_bed, sigma_eff,
-                                                          friction.bed_turbulence ? speed2 : Real(0.0));
+            const Vec<D> a_bed = friction.acceleration<D>(bed, vi, lambda_i, rho_i, tan_bed, friction.bed_g_over_xi,
+                                                          sigma_eff, speed2);
             acc += a_bed;
             if (bed_force) {  // the friction's reaction along the bed, the normal force into it
               (*bed_force)[i] = -P.mass[i] * a_bed;

@@ -20,9 +20,13 @@ import sys
 BED_LENGTH = 47.0
 
 
+_rows = {}
+
+
 def at(run, t):
-    rows = list(csv.DictReader(open(run + "/diagnostics.csv")))
-    row = min(rows, key=lambda r: abs(float(r["time"]) - t))
+    if run not in _rows:  # each run's diagnostics read once
+        _rows[run] = list(csv.DictReader(open(run + "/diagnostics.csv")))
+    row = min(_rows[run], key=lambda r: abs(float(r["time"]) - t))
     return {k: float(v) for k, v in row.items()}
 
 
