@@ -18,12 +18,33 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <sstream>
 
 namespace df::catalyst {
 
 namespace {
+
+// ParaView installs its logger's handlers for SIGINT and SIGTERM when it starts (on the
+// first pipeline call), which end the process without the run's own stop, and so without
+// its checkpoint: whatever handled them before a ParaView call handles them after it.
+class KeepStopHandlers {
+ public:
+  KeepStopHandlers() {
+    sigaction(SIGINT, nullptr, &int_);
+    sigaction(SIGTERM, nullptr, &term_);
+  }
+  ~KeepStopHandlers() {
+    sigaction(SIGINT, &int_, nullptr);
+    sigaction(SIGTERM, &term_, nullptr);
+  }
+  KeepStopHandlers(const KeepStopHandlers&) = delete;
+  KeepStopHandlers& operator=(const KeepStopHandlers&) = delete;
+
+ private:
+  struct sigaction int_ {}, term_ {};
+};
 
 constexpr int kMaxFailures = 5;  // a pipeline failing this often is switched off
 
@@ -150,7 +171,11 @@ struct CatalystSink::Impl {
     const auto verbosity = vtkLogger::GetCurrentVerbosityCutoff();
     if (first) vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_ERROR);
     capture->Start();
-    const int ok = processor->CoProcess(description);
+    int ok = 0;
+    {
+      const KeepStopHandlers keep;
+      ok = processor->CoProcess(description);
+    }
     const std::string text = capture->Stop();
     if (first) vtkLogger::SetStderrVerbosity(verbosity);
     if (ok) return;
@@ -217,6 +242,7 @@ void CatalystSink::begin(const StateView& s) {
   m.capture = vtkSmartPointer<OutputCapture>::New();
   vtkOutputWindow::SetInstance(m.capture);
   m.processor = vtkSmartPointer<vtkCPProcessor>::New();
+  const KeepStopHandlers keep;  // over the start and the scripts' loading below
   m.capture->Start();
   const int ok = m.processor->Initialize(std::filesystem::absolute(m.out).c_str());
   const std::string init_text = m.capture->Stop();

@@ -56,3 +56,9 @@ set_tests_properties(insitu.views_without_xvfb PROPERTIES LABELS insitu TIMEOUT 
 set_tests_properties(insitu.all_pipelines insitu.views_3d insitu.missing_script insitu.broken_at_load
   insitu.pipeline_needs_its_array insitu.broken_later
   PROPERTIES LABELS insitu TIMEOUT 600 PROCESSORS 2)
+# SIGTERM with pipelines running: a checkpoint and exit 143, as without them
+add_test(NAME insitu.stop_keeps_checkpoint
+  COMMAND ${DEBRISFLOW_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stop_keeps_checkpoint.py ${bin}
+          ${CMAKE_CURRENT_SOURCE_DIR}/../cases/insitu_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/stop)
+
+set_tests_properties(insitu.stop_keeps_checkpoint PROPERTIES LABELS insitu TIMEOUT 300)
