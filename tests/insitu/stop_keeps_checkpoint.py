@@ -20,7 +20,9 @@ while not glob.glob(os.path.join(out, "insitu", "*")) and proc.poll() is None an
     time.sleep(0.2)
 if proc.poll() is not None:
     sys.exit("FAIL: the run ended before the test could stop it:\n" + proc.stdout.read())
-time.sleep(1.0)  # a few pipeline calls more
+# a few pipeline calls more, and not inside one: during a ParaView call its logger's
+# handlers are in place (docs/running.md, "Signals")
+time.sleep(3.0)
 proc.send_signal(signal.SIGTERM)
 text = proc.communicate(timeout=120)[0]
 print(text)
