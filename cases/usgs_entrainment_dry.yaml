@@ -42,7 +42,7 @@ numerics:
   expected_max_speed: 12
   viscosity: {model: laminar}
   boundary: extrapolated                 # wall pressure from the flow (docs/model.md, "Walls")
-phase_change: {criterion: stress}      # erosion decided by stress (docs/model.md)
+phase_change: {criterion: rate}        # erosion at Iverson's (2012) rate (docs/model.md, "Erosion at a rate")
 walls:                                   # the rough bed, as cases/usgs_gate_release.yaml
   slip: coulomb
   friction_angle: 40.7                   # measured (GI14 Table 2)

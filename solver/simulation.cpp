@@ -263,12 +263,14 @@ StateView Simulation<D>::view() const {
 
 template <int D>
 SolverState Simulation<D>::save_state() const {
-  return df::save_state(P_, counters_, nlist_, bed_);
+  return df::save_state(P_, counters_, nlist_, bed_, erosion_.surface());
 }
 
 template <int D>
 void Simulation<D>::restore_state(const SolverState& s) {
-  const std::vector<Vec<D>> built = df::restore_state(s, P_, counters_, bed_);
+  std::vector<Real> surface;
+  const std::vector<Vec<D>> built = df::restore_state(s, P_, counters_, bed_, surface);
+  erosion_.set_surface(std::move(surface));
   gates_ = false;
   for (Real t : P_.release_time) gates_ = gates_ || t < kInf;
   // the lists as they were: built from the positions of the last build, in the order

@@ -100,11 +100,11 @@ class Simulation final : public Solver {
   std::vector<Vec<D>> column_velocity_;  // scratch: each column's depth-averaged velocity (Voellmy)
   std::vector<Real> column_volume_;      // scratch: its moving volume
   SegregationScratch<D> segregation_scratch_;  // scratch: the columns' sums (segregation)
-  ErosionByStress<D> erosion_;  // phase_change.criterion: stress
+  ErosionByStress<D> erosion_;  // phase_change.criterion: stress or rate (its eroded surfaces)
   std::vector<Vec<D>> bed_force_;         // scratch: the force each particle puts on the static bed
   std::vector<std::uint8_t> failed_;      // scratch: static particles their column's stress fails
   bool stress_erosion() const {
-    return cfg_.phase_change.enabled && cfg_.phase_change.criterion == ErosionCriterion::Stress && bed_.cells() > 0;
+    return cfg_.phase_change.enabled && cfg_.phase_change.criterion != ErosionCriterion::Viscosity && bed_.cells() > 0;
   }
   std::vector<std::string> notes_;
 

@@ -11,7 +11,7 @@
 namespace df {
 
 // Phase change (section 3.1): a static bed particle that yields (or that its column's
-// stress fails, phase_change.criterion: stress) becomes mobile; a mobile one at rest and
+// stress fails or erodes, phase_change.criterion: stress or rate) becomes mobile; a mobile one at rest and
 // no longer yielded becomes static again.
 template <int D>
 void Simulation<D>::change_phase() {
@@ -23,7 +23,10 @@ void Simulation<D>::change_phase() {
   // with the stress criterion a static particle fails by its column's stress
   // (physics/erosion_by_stress.hpp), a mobile one deposits by its rheology as before
   const bool by_stress = stress_erosion();
-  if (by_stress)
+  if (by_stress && cfg_.phase_change.criterion == ErosionCriterion::Rate)
+    erosion_.erode(P_, materials_, bed_, bed_force_, gravity_, cfg_.dp, dt, cfg_.phase_change.failure_time,
+                   P_.at_rest, failed_);
+  else if (by_stress)
     erosion_.fail(P_, materials_, bed_, bed_force_, gravity_, cfg_.dp, dt, cfg_.phase_change.failure_time,
                   P_.at_rest, failed_);
   for_each_particle(P_.size(), [&](std::size_t i) {

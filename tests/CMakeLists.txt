@@ -16,6 +16,7 @@ add_executable(debrisflow_unit_tests
   unit/laws_test.cpp
   unit/neighbour_list_test.cpp
   unit/operators_test.cpp
+  unit/erosion_rate_test.cpp
   unit/pore_pressure_test.cpp
   unit/rheology_test.cpp
   unit/run_estimate_test.cpp

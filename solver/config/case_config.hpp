@@ -140,15 +140,17 @@ struct GuardConfig {
 };
 
 // What mobilises a static bed particle (docs/model.md, "Erosion"): the paper's test on
-// its capped viscosity times its shear rate (viscosity), or the stress the flow puts on
-// its column against the bed's Drucker-Prager strength at its depth (stress).
-enum class ErosionCriterion { Viscosity, Stress };
+// its capped viscosity times its shear rate (viscosity), the stress the flow puts on
+// its column against the bed's Drucker-Prager strength at its depth (stress), or that
+// stress's excess at the bed's surface eroding it at Iverson's (2012) rate (rate).
+enum class ErosionCriterion { Viscosity, Stress, Rate };
 
 struct PhaseChangeConfig {
   bool enabled = true;
   ErosionCriterion criterion = ErosionCriterion::Viscosity;
   // stress: a bed particle fails when its column has been overloaded at its depth this
-  // long (s); longer than the sound's crossing time, so acoustic spikes fail nothing
+  // long (s); rate: a column's surface erodes once overloaded this long. Longer than the
+  // sound's crossing time, so acoustic spikes fail nothing
   Real failure_time = 0;
   // yielded when the equivalent stress mu_eff g reaches this fraction of tau_y (0.8:
   // the Papanastasiou factor of mu_eff has fallen to about 1/2, m g = 1.6)

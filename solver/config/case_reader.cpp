@@ -236,15 +236,19 @@ CaseConfig parse(const YAML::Node& doc, const YamlSource& src, const std::vector
     c.phase_change.rest_speed = pc.real("rest_speed", 0.01, Range::non_negative());
     c.phase_change.rest_time = pc.real("rest_time", 0.05, Range::non_negative());
     c.phase_change.criterion = pc.choice<ErosionCriterion>(
-        "criterion", {{"viscosity", ErosionCriterion::Viscosity}, {"stress", ErosionCriterion::Stress}},
+        "criterion",
+        {{"viscosity", ErosionCriterion::Viscosity}, {"stress", ErosionCriterion::Stress},
+         {"rate", ErosionCriterion::Rate}},
         ErosionCriterion::Viscosity);
-    if (c.phase_change.criterion == ErosionCriterion::Stress) {
+    const bool by_stress = c.phase_change.criterion != ErosionCriterion::Viscosity;
+    if (by_stress && c.walls.slip != WallSlip::Coulomb)
+      pc.fail("criterion", std::string(c.phase_change.criterion == ErosionCriterion::Stress ? "stress" : "rate") +
+                               " needs walls.slip: coulomb (the shear the flow puts on the bed is the friction on "
+                               "its surface)");
+    if (by_stress) {
       c.phase_change.failure_time = pc.real("failure_time", 0.02, Range::non_negative());
-      if (c.walls.slip != WallSlip::Coulomb)
-        pc.fail("criterion",
-                "stress needs walls.slip: coulomb (the shear the flow puts on the bed is the friction on its surface)");
     } else if (pc.has("failure_time")) {
-      pc.fail("failure_time", "only used with criterion: stress");
+      pc.fail("failure_time", "only used with criterion: stress or rate");
     }
     pc.finish();
   }

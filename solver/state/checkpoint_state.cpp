@@ -51,7 +51,7 @@ bool optional_array(const std::string& name) {
 
 template <int D>
 SolverState save_state(const Particles<D>& P, const StepCounters& c, const NeighbourList<D>& nlist,
-                       const BedGrid<D>& bed) {
+                       const BedGrid<D>& bed, const std::vector<Real>& bed_surface) {
   SolverState s;
   s.dimension = D;
   s.time = c.time;
@@ -62,11 +62,13 @@ SolverState save_state(const Particles<D>& P, const StepCounters& c, const Neigh
   P.visit_state([&](const char* name, const auto& field) { s.arrays.push_back(raw(name, field)); });
   s.arrays.push_back(raw("neighbours_built_at", nlist.built_at()));
   if (bed.cells() > 0) s.arrays.push_back(raw("bed_initial", bed.initial_state()));
+  if (!bed_surface.empty()) s.arrays.push_back(raw("bed_surface", bed_surface));
   return s;
 }
 
 template <int D>
-std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCounters& c, BedGrid<D>& bed) {
+std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCounters& c, BedGrid<D>& bed,
+                                  std::vector<Real>& bed_surface) {
   if (s.dimension != D)
     throw std::runtime_error("the checkpoint is " + std::to_string(s.dimension) + "-D, the case " + std::to_string(D) +
                              "-D");
@@ -100,6 +102,13 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
     unraw(required_array(s, "bed_initial"), initial);
     bed.set_initial_state(initial);
   }
+  bed_surface.clear();
+  if (const RawArray* a = find_array(s, "bed_surface")) {
+    unraw(*a, bed_surface);
+    if (bed_surface.size() != bed.cells())
+      throw std::runtime_error("the checkpoint's array bed_surface has " + std::to_string(bed_surface.size()) +
+                               " entries for " + std::to_string(bed.cells()) + " bed cells");
+  }
   std::vector<Vec<D>> built;
   unraw(required_array(s, "neighbours_built_at"), built);
   if (built.size() != P.size())
@@ -108,10 +117,12 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
 }
 
 template SolverState save_state<2>(const Particles<2>&, const StepCounters&, const NeighbourList<2>&,
-                                   const BedGrid<2>&);
+                                   const BedGrid<2>&, const std::vector<Real>&);
 template SolverState save_state<3>(const Particles<3>&, const StepCounters&, const NeighbourList<3>&,
-                                   const BedGrid<3>&);
-template std::vector<Vec<2>> restore_state<2>(const SolverState&, Particles<2>&, StepCounters&, BedGrid<2>&);
-template std::vector<Vec<3>> restore_state<3>(const SolverState&, Particles<3>&, StepCounters&, BedGrid<3>&);
+                                   const BedGrid<3>&, const std::vector<Real>&);
+template std::vector<Vec<2>> restore_state<2>(const SolverState&, Particles<2>&, StepCounters&, BedGrid<2>&,
+                                              std::vector<Real>&);
+template std::vector<Vec<3>> restore_state<3>(const SolverState&, Particles<3>&, StepCounters&, BedGrid<3>&,
+                                              std::vector<Real>&);
 
 }  // namespace df

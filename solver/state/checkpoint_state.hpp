@@ -22,14 +22,17 @@ struct StepCounters {
   std::size_t released = 0;  // gate particles removed
 };
 
+// `bed_surface`: the rate criterion's eroded surface per bed cell (empty without it).
 template <int D>
 SolverState save_state(const Particles<D>& P, const StepCounters& c, const NeighbourList<D>& nlist,
-                       const BedGrid<D>& bed);
+                       const BedGrid<D>& bed, const std::vector<Real>& bed_surface);
 
-// Replaces the particles, counters and the bed grid's initial state (derived fields are
-// resized, not computed); returns the positions the neighbour lists were built from.
-// Throws std::runtime_error if the arrays do not fit.
+// Replaces the particles, counters, the bed grid's initial state and `bed_surface` (empty
+// where the checkpoint has none: the surfaces start again from the bed's top); derived
+// fields are resized, not computed. Returns the positions the neighbour lists were built
+// from. Throws std::runtime_error if the arrays do not fit.
 template <int D>
-std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCounters& c, BedGrid<D>& bed);
+std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCounters& c, BedGrid<D>& bed,
+                                  std::vector<Real>& bed_surface);
 
 }  // namespace df

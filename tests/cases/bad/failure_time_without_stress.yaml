@@ -1,4 +1,4 @@
-# expect: failure_time_without_stress.yaml:7: phase_change.failure_time: only used with criterion: stress
+# expect: failure_time_without_stress.yaml:7: phase_change.failure_time: only used with criterion: stress or rate
 dimension: 2
 dp: 0.01
 materials: {water: {density: 1000}}
