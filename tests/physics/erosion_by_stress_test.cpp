@@ -7,7 +7,9 @@
 // - a wet bed under debris at rest fails to the depth d* where the shear reaches the
 //   strength on the effective stress (cases/bed_failure_depth_2d.yaml), within 1.5 dp;
 // - the failed depth moves by less than one particle layer when the flow laws' cap
-//   mu_max is doubled (measured: not at all).
+//   mu_max is doubled (measured: not at all);
+// - with the rate criterion the loaded bed holds below its strength at the surface (0.375)
+//   and erodes above it (1.113: its top layer, 20 of 240 particles).
 #include "rheology/formulas.hpp"
 #include "sim_support.hpp"
 
@@ -82,6 +84,29 @@ TEST(ErosionByStress, LoadedBedHoldsOrFailsAsItsStrengthSays) {
   // the light load is below the strength, the heavy one above (the test covers both sides)
   EXPECT_LT(dry_ratio(15, 725, 0.05, base), 0.9);
   EXPECT_GT(dry_ratio(15, 725, 0.30, base), 1.1);
+}
+
+// The rate criterion (phase_change.criterion: rate) on the same loads: below the strength
+// nothing moves; above it the surface erodes, and the layer it mobilises then loads the bed
+// below only through its own friction (with its pore pressure: a weak plane), so the bed
+// under debris at rest loses its top layer and no more, where the stress criterion fails the
+// whole slab above d* at once (docs/model.md, "Erosion at a rate").
+TEST(ErosionByStress, RateCriterionHoldsBelowTheStrengthAndErodesAboveIt) {
+  const char* file = "cases/loaded_bed_slope_2d.yaml";
+  const double H = 0.12;
+  for (double h_d : {0.05, 0.30}) {
+    const std::string top = "geometry.2.box.max=[0.2," + std::to_string(H + h_d) + "]";
+    const Outcome o = run(file, {top, "phase_change.criterion=rate"}, 0.1);
+    const double ratio = dry_ratio(15, 725, h_d, 0.0);  // at the surface
+    std::printf("rate criterion, debris %.2f m: shear / strength at the surface %.3f, %zu of %zu mobile\n", h_d,
+                ratio, o.mobile, 12 * o.row);
+    if (ratio < 1)
+      EXPECT_EQ(o.mobile, 0u) << "a bed loaded below its strength must hold";
+    else
+      EXPECT_GE(o.mobile, o.row) << "a bed loaded above its strength at the surface erodes";
+  }
+  EXPECT_LT(dry_ratio(15, 725, 0.05, 0.0), 0.9);
+  EXPECT_GT(dry_ratio(15, 725, 0.30, 0.0), 1.05);
 }
 
 TEST(ErosionByStress, BareBedHoldsOnlyWhereItsFrictionExceedsTheSlope) {

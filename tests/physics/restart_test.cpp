@@ -68,6 +68,14 @@ TEST(Restart, BitwiseEquivalentErosionByStress) {
   restart_matches("cases/bed_failure_depth_2d.yaml", {"materials.debris.mu_max=1000", "phase_change.failure_time=0.02"},
                   600);
 }
+TEST(Restart, BitwiseEquivalentErosionAtARate) {
+  // the rate criterion: the checkpoint (step 1500, t = 0.0099 s) falls after the surface
+  // has eroded the top layer (at t = 0.008 s, failure_time 0.005 s) and stopped inside the
+  // next: each column's eroded surface is carried over (one restarted from the bed's top
+  // differs in the final state)
+  restart_matches("cases/bed_failure_depth_2d.yaml", {"phase_change.criterion=rate", "phase_change.failure_time=0.005"},
+                  3000);
+}
 TEST(Restart, BitwiseEquivalentViscoplasticWetBed) {
   // symplectic steps, rheology, softening and the phase change (its rest clocks too)
   restart_matches("cases/bed_strip_entrainment_2d.yaml", {"materials.bed.sediment.saturation=1"}, 3000);
