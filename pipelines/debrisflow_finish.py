@@ -87,6 +87,8 @@ def read_csv(path):
     cols = {}
     for r in rows:
         for k, v in r.items():
+            if k is None:  # values beyond the header's columns
+                continue
             try:
                 cols.setdefault(k, []).append(float(v))
             except (TypeError, ValueError):

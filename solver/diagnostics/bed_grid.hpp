@@ -5,6 +5,8 @@
 //   static_height       top of the static bed now (the bed's base where none is left)
 //   erosion_depth       initial_height - static_height (negative where material deposits)
 //   entrained_fraction  share of the cell's initial bed particles displaced by more than dp
+//   surface_erosion_depth  with phase_change.criterion: rate, initial_height minus the
+//                       column's eroded surface (the rate integrated, not in whole layers)
 // Cells that never held sediment carry NaN.
 #pragma once
 
@@ -21,6 +23,9 @@ struct BedFields {
   std::vector<Real> static_height;
   std::vector<Real> erosion_depth;
   std::vector<Real> entrained_fraction;
+  // with the rate criterion: initial_height minus the eroded surface, not rounded to
+  // particle layers (empty without it; NaN where there is no bed)
+  std::vector<Real> surface_erosion_depth;
 };
 
 template <int D>

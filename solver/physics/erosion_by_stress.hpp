@@ -65,14 +65,11 @@ class ErosionByStress {
   void fail(const Particles<D>& P, const std::vector<Material>& materials, const Columns& grid,
             const std::vector<Vec<D>>& bed_force, const Vec<D>& g, Real dp, Real dt, Real failure_time,
             std::vector<Real>& overloaded, std::vector<std::uint8_t>& out) {
-    sum_columns(P, grid, bed_force, dp);
+    sum_columns(P, grid, bed_force, g, dp);
     const std::size_t n = grid.cells();
     deepest_.assign(n, kLow);
     fails_.assign(n, 0);
     out.assign(P.size(), 0);
-    const Real g_n = -g[D - 1];  // into the bed
-    Vec<D> g_t = g;
-    g_t[D - 1] = 0;
     const std::vector<Real>& z0 = grid.initial_height();
     // the deepest failing depth of each column
     for (std::size_t i = 0; i < P.size(); ++i) {
@@ -82,10 +79,10 @@ class ErosionByStress {
       const Real area = grid.footprint(cell_[i]);  // the column's bed area
       const Material& m = materials[P.material[i]];
       const Real rho_b = m.eos.rho0();
-      const Real sigma = force_[c][D - 1] / area + rho_b * g_n * d;
-      const Real sigma0 = rho_b * g_n * std::max<Real>(z0[c] - P.x[i][D - 1], 0.0);
+      const Real sigma = force_[c][D - 1] / area + rho_b * g_n_ * d;
+      const Real sigma0 = rho_b * g_n_ * std::max<Real>(z0[c] - P.x[i][D - 1], 0.0);
       const Real p_w = m.load_transfer() * std::max<Real>(sigma - sigma0, 0.0);
-      Vec<D> shear = force_[c] / area + rho_b * d * g_t;
+      Vec<D> shear = force_[c] / area + rho_b * d * g_t_;
       shear[D - 1] = 0;
       if (shear.norm() > m.yield_stress(sigma - p_w, 0.0, false)) deepest_[c] = std::max(deepest_[c], d);
     }
@@ -110,15 +107,12 @@ class ErosionByStress {
   void erode(const Particles<D>& P, const std::vector<Material>& materials, const Columns& grid,
              const std::vector<Vec<D>>& bed_force, const Vec<D>& g, Real dp, Real dt, Real failure_time,
              std::vector<Real>& overloaded, std::vector<std::uint8_t>& out) {
-    sum_columns(P, grid, bed_force, dp);
+    sum_columns(P, grid, bed_force, g, dp);
     const std::size_t n = grid.cells();
     if (surface_.size() != n) surface_.assign(n, kNaN);
     step_.assign(n, 0);
     clock_.assign(n, 0);
     out.assign(P.size(), 0);
-    const Real g_n = -g[D - 1];  // into the bed
-    Vec<D> g_t = g;
-    g_t[D - 1] = 0;
     const std::vector<Real>& z0 = grid.initial_height();
     for (std::size_t c = 0; c < n; ++c) {
       if (top_material_[c] < 0) continue;  // no static bed left in it
@@ -128,7 +122,7 @@ class ErosionByStress {
       const Real rho_b = m.eos.rho0();
       const Real area = grid.footprint(static_cast<int>(c));
       const Real sigma = std::max<Real>(force_[c][D - 1] / area, 0.0);  // sigma(0): the flow's load
-      const Real sigma0 = rho_b * g_n * std::max<Real>(z0[c] - s, 0.0);  // the overburden s had at the start
+      const Real sigma0 = rho_b * g_n_ * std::max<Real>(z0[c] - s, 0.0);  // the overburden s had at the start
       const Real effective = sigma - m.load_transfer() * std::max<Real>(sigma - sigma0, 0.0);
       Vec<D> shear = force_[c] / area;
       shear[D - 1] = 0;
@@ -137,7 +131,7 @@ class ErosionByStress {
       if (excess <= 0) continue;
       // d*: below s the shear grows by at most rho_b |g_t| a metre, the strength by its
       // slope in sigma' times rho_b g_n (Drucker-Prager's a: linear)
-      const Real growth = (m.yield_stress(effective + rho_b * g_n, 0.0, false) - strength) - rho_b * g_t.norm();
+      const Real growth = (m.yield_stress(effective + rho_b * g_n_, 0.0, false) - strength) - rho_b * g_t_.norm();
       const Real d_star = growth > 0 ? excess / growth : std::numeric_limits<Real>::infinity();
       const Real du = bearing_[c] > 0 ? slip_[c] / bearing_[c] : 0.0;
       const Real rate_step = du > 0 ? excess * dt / (rho_b * du) : d_star;  // E dt
@@ -169,9 +163,14 @@ class ErosionByStress {
   static constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 
   // Per column: the top of its static bed and that particle's material, the force the
-  // moving particles put on it, and their traction-weighted slip (sum |F_t| |v_t|, sum |F_t|).
+  // moving particles put on it, and their traction-weighted slip (sum |F_t| |v_t|, sum |F_t|);
+  // gravity into the bed and along it.
   template <class Columns>
-  void sum_columns(const Particles<D>& P, const Columns& grid, const std::vector<Vec<D>>& bed_force, Real dp) {
+  void sum_columns(const Particles<D>& P, const Columns& grid, const std::vector<Vec<D>>& bed_force, const Vec<D>& g,
+                   Real dp) {
+    g_n_ = -g[D - 1];
+    g_t_ = g;
+    g_t_[D - 1] = 0;
     const std::size_t n = grid.cells();
     top_.assign(n, kLow);
     top_material_.assign(n, -1);
@@ -198,6 +197,8 @@ class ErosionByStress {
     }
   }
 
+  Real g_n_ = 0;                 // gravity into the bed
+  Vec<D> g_t_ = Vec<D>::Zero();  // and along it
   std::vector<Real> top_, deepest_, slip_, bearing_, surface_, step_, clock_;
   std::vector<int> top_material_;
   std::vector<Vec<D>> force_;

@@ -3,6 +3,8 @@
 #include "diagnostics/flow_diagnostics.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <utility>
 
@@ -15,7 +17,23 @@ StateView output_view(const OutputSources<D>& in) {
   s.diagnostics = flow_diagnostics<D>(in.diagnostics, P, in.neighbours, in.materials, in.gravity, in.dp,
                                            in.counters.removed);
   if (in.bed.cells() > 0) {
-    std::shared_ptr<const BedFields> fields = std::make_shared<const BedFields>(in.bed.current(P));
+    BedFields current = in.bed.current(P);
+    const bool by_rate = in.bed_surface != nullptr;
+    if (by_rate) {  // the eroded surfaces' depth, and its volume (m^2 per m in 2-D, m^3 in 3-D)
+      Real volume = 0;
+      current.surface_erosion_depth.resize(in.bed.cells());
+      const bool started = in.bed_surface->size() == in.bed.cells();  // not before the first step
+      for (std::size_t k = 0; k < in.bed.cells(); ++k) {
+        const Real z0 = in.bed.initial_height()[k];
+        const Real s_k = started ? (*in.bed_surface)[k] : std::numeric_limits<Real>::quiet_NaN();
+        const Real d = std::isnan(s_k) ? (std::isnan(z0) ? z0 : 0.0) : z0 - s_k;
+        current.surface_erosion_depth[k] = d;
+        if (!std::isnan(d)) volume += std::max<Real>(d, 0.0) * in.bed.footprint(static_cast<int>(k));
+      }
+      s.diagnostics.names.emplace_back("surface_eroded_volume");
+      s.diagnostics.values.push_back(volume);
+    }
+    std::shared_ptr<const BedFields> fields = std::make_shared<const BedFields>(std::move(current));
     s.diagnostics.names.emplace_back("eroded_length");
     s.diagnostics.values.push_back(in.bed.eroded_length(*fields));
     s.bed.dims = in.bed.dims();
@@ -26,6 +44,7 @@ StateView output_view(const OutputSources<D>& in) {
           std::pair{"erosion_depth", &fields->erosion_depth},
           std::pair{"entrained_fraction", &fields->entrained_fraction}})
       s.bed.fields.push_back({name, FieldType::Float64, 1, field->data()});
+    if (by_rate) s.bed.fields.push_back({"surface_erosion_depth", FieldType::Float64, 1, fields->surface_erosion_depth.data()});
     s.owned = std::move(fields);
   }
   s.dimension = D;

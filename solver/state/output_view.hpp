@@ -26,6 +26,9 @@ struct OutputSources {
   Real dp = 0;
   Real dt = 0;  // the last step's
   StepCounters counters;
+  // the rate criterion's eroded surface per bed cell (physics/erosion_by_stress.hpp; empty
+  // before its first step); nullptr without the criterion
+  const std::vector<Real>* bed_surface = nullptr;
 };
 
 template <int D>
