@@ -1,6 +1,7 @@
 """Plots for docs/validation.md from the runs of scripts/make_figures.sh.
 
-    python3 scripts/figures.py {dam_break|static_bed|fronts|sweep} RUNS FIGS [DP]
+    python3 scripts/figures.py {dam_break|static_bed|fronts|sweep} RUNS FIGS [DP [NAME]]
+    python3 scripts/figures.py erosion RUNS FIGS DP...   (the wet bed's erosion at a rate)
     pvpython scripts/figures.py {poiseuille|slump} RUNS FIGS     (reads particles)
 """
 import csv
@@ -125,7 +126,7 @@ def static_bed(runs, figs):
     save(fig, os.path.join(figs, "static_bed_creep.png"))
 
 
-def fronts(runs, figs, dp):
+def fronts(runs, figs, dp, name=None):
     fig, ax = plt.subplots(figsize=(7, 4))
     print("bed    front at 5 s  10 s   15 s (m)  entrained (m^2/m)  eroded length (m) at 10 s")
     for bed, colour in (("rigid", "r"), ("dry", "orange"), ("wet", "b")):
@@ -140,7 +141,36 @@ def fronts(runs, figs, dp):
     ax.set_title("6 m^3 release, 2-D, dp = %s m" % dp)
     ax.grid(alpha=0.3)
     ax.legend()
-    save(fig, os.path.join(figs, "flume_fronts_dp%s.png" % dp))
+    save(fig, os.path.join(figs, name or "flume_fronts_dp%s.png" % dp))
+
+
+def erosion(runs, figs, *dps):
+    """The wet bed eroded at a rate (phase_change.criterion: rate) at each DP: the depth of
+    its eroded surface along the bed at the end (RUNS/wet_dpDP/insitu/bed_final.csv; dashed:
+    the particle layers mobilised), and the surfaces' volume in time (dashed: the particles')."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 3.8))
+    for dp, colour in zip(dps, ("C0", "C1", "C2", "C3")):
+        run = os.path.join(runs, "wet_dp%s" % dp)
+        rows = [r for r in csv.DictReader(open(os.path.join(run, "insitu", "bed_final.csv")))
+                if r["surface_erosion_depth"] not in ("", "nan")]
+        x = [float(r["x"]) for r in rows]
+        a.plot(x, [100 * float(r["surface_erosion_depth"]) for r in rows], color=colour, label="dp %s m" % dp)
+        a.plot(x, [100 * float(r["erosion_depth"]) for r in rows], color=colour, ls="--", lw=0.8)
+        d = diagnostics(run)
+        b.plot(d["time"], d["surface_eroded_volume"], color=colour, label="dp %s m" % dp)
+        b.plot(d["time"], d["entrained_volume"], color=colour, ls="--", lw=0.8)
+        print("dp %s: surface eroded %.2f, particles entrained %.2f m^2/m at 10 s" % (
+            dp, value_at(d, "surface_eroded_volume", 10), value_at(d, "entrained_volume", 10)))
+    a.set_xlabel("x (m)")
+    a.set_ylabel("erosion depth at the end (cm)")
+    a.set_title("wet bed (12 cm): eroded surface (solid), whole layers (dashed)")
+    b.set_xlabel("time since the gate opened (s)")
+    b.set_ylabel("eroded volume (m^2 per m)")
+    b.set_title("surfaces' volume (solid), particles mobilised (dashed)")
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+        ax.legend()
+    save(fig, os.path.join(figs, "flume_wet_erosion_rate.png"))
 
 
 def sweep(runs, figs, dp="0.1"):
