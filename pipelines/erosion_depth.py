@@ -1,7 +1,9 @@
 # script-version: 2.0
 # renders: images
 """Erosion of the bed, colour range fixed by insitu.ranges.erosion_depth (m: initial bed
-surface minus the static bed now; negative where material deposits):
+surface minus the static bed now; negative where material deposits; with
+phase_change.criterion: rate, the eroded surface's depth, surface_erosion_depth, which is
+not rounded to whole particle layers):
   - erosion_profile_<step>.png: the centre-line erosion depth along the whole bed, the
     axis fixed to that range, the area between zero and the curve coloured by depth
     (2-D and 3-D);
@@ -33,7 +35,9 @@ def bed_grid(data):
     from vtkmodules.util.numpy_support import vtk_to_numpy
     nx, ny = data.GetDimensions()[0], data.GetDimensions()[1]
     x = data.GetOrigin()[0] + data.GetSpacing()[0] * np.arange(nx)
-    array = data.GetPointData().GetArray("erosion_depth")
+    array = data.GetPointData().GetArray("surface_erosion_depth")  # the rate criterion's
+    if array is None:
+        array = data.GetPointData().GetArray("erosion_depth")
     if array is None:  # a case without a bed: nothing to draw
         return nx, ny, x, None
     depth = vtk_to_numpy(array).reshape(ny, nx)
