@@ -11,8 +11,8 @@
 namespace df {
 
 // Phase change (section 3.1): a static bed particle that yields (or that its column's
-// stress fails or erodes, phase_change.criterion: stress or rate) becomes mobile; a mobile one at rest and
-// no longer yielded becomes static again.
+// stress fails or erodes, phase_change.criterion: stress or rate) becomes mobile; a
+// mobile one at rest and no longer yielded becomes static again.
 template <int D>
 void Simulation<D>::change_phase() {
   if (!viscoplastic_) return;
@@ -20,8 +20,9 @@ void Simulation<D>::change_phase() {
   const Real dt = info_.dt;
   std::vector<std::uint8_t>& changed = phase_changed_;  // 1 mobilised, 2 deposited
   changed.assign(P_.size(), 0);
-  // with the stress criterion a static particle fails by its column's stress
-  // (physics/erosion_by_stress.hpp), a mobile one deposits by its rheology as before
+  // with the stress or rate criterion a static particle fails by its column's stress or
+  // its eroded surface (physics/erosion_by_stress.hpp), a mobile one deposits by its
+  // rheology as before
   const bool by_stress = stress_erosion();
   if (by_stress && cfg_.phase_change.criterion == ErosionCriterion::Rate)
     erosion_.erode(P_, materials_, bed_, bed_force_, gravity_, cfg_.dp, dt, cfg_.phase_change.failure_time,

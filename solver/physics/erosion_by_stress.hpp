@@ -32,11 +32,12 @@
 // du the slip speed of the particles bearing on the column (weighted by their traction).
 // In one step the surface falls by E dt, but never below d*, the depth the balance fails
 // to now (tau(d) = tau_s(d); the slab an overload with no slip fails at once: the stress
-// criterion's limit); as there, only once the column has been overloaded for failure_time. s starts at the bed's top and is each column's state (checkpointed);
-// a static particle is mobilised once s reaches its centre, so the eroded depth is
-// E integrated in time, within dp/2, at any dp (the stress criterion's fails only
-// layers whose centre lies within d*: none where d* < dp/2). A deposit that rises more
-// than dp/2 above s becomes the new surface.
+// criterion's limit), and as there only once the column has been overloaded for
+// failure_time. s starts at the bed's top and is each column's state (checkpointed); a
+// static particle is mobilised once s reaches its centre, so the eroded depth is E
+// integrated in time, within dp/2, at any dp (the stress criterion fails only layers
+// whose centre lies within d*: none where d* < dp/2). A deposit that rises more than
+// dp/2 above s becomes the new surface.
 //
 // The column sums run in particle order on one thread, so the result does not depend on
 // the thread count.
