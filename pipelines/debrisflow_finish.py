@@ -190,11 +190,18 @@ def summary(out, run_dir, gauge_data):
         ys = sorted(set(bed["y"]))
         yc = ys[len(ys) // 2]
         xs = [x for x, y in zip(bed["x"], bed["y"]) if y == yc]
-        ds = [v for v, y in zip(bed["erosion_depth"], bed["y"]) if y == yc]
-        a.plot(xs, ds, color="C3", lw=1.8)
+        layers = [v for v, y in zip(bed["erosion_depth"], bed["y"]) if y == yc]
+        if "surface_erosion_depth" in bed:  # the rate criterion: its eroded surface, and the layers gone
+            ds = [v for v, y in zip(bed["surface_erosion_depth"], bed["y"]) if y == yc]
+            a.plot(xs, ds, color="C3", lw=1.8, label="eroded surface")
+            a.plot(xs, layers, color="C3", lw=0.8, ls="--", label="particle layers mobilised")
+            a.legend(fontsize=8)
+            vol = d.get("surface_eroded_volume", [math.nan])[-1]
+        else:
+            a.plot(xs, layers, color="C3", lw=1.8)
+            vol = d.get("entrained_volume", [math.nan])[-1]
         a.axhline(0.0, color="0.5", lw=0.8)
-        vol = d.get("entrained_volume", [math.nan])[-1]
-        a.set_title("erosion depth along the centre line at t = %.2f s\n(entrained %.3g %s)" % (t[-1], vol, unit))
+        a.set_title("erosion depth along the centre line at t = %.2f s\n(eroded %.3g %s)" % (t[-1], vol, unit))
     else:
         a.set_title("no bed in this case")
     a.set_xlabel("x along the bed (m)")
