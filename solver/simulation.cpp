@@ -256,9 +256,8 @@ void Simulation<D>::verlet_update(Real dt) {
 
 template <int D>
 StateView Simulation<D>::view() const {
-  const bool by_rate = stress_erosion() && cfg_.phase_change.criterion == ErosionCriterion::Rate;
   StateView s = output_view<D>({P_, nlist_, materials_, bed_, cfg_.diagnostics, gravity_, cfg_.dp, info_.dt, counters_,
-                                by_rate ? &erosion_.surface() : nullptr});
+                                rate_erosion() ? &erosion_.surface() : nullptr});
   s.snapshot = [this] { return save_state(); };
   return s;
 }

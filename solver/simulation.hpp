@@ -103,9 +103,10 @@ class Simulation final : public Solver {
   ErosionByStress<D> erosion_;  // phase_change.criterion: stress or rate (its eroded surfaces)
   std::vector<Vec<D>> bed_force_;         // scratch: the force each particle puts on the static bed
   std::vector<std::uint8_t> failed_;      // scratch: static particles their column's stress fails
-  bool stress_erosion() const {
+  bool stress_erosion() const {  // criterion: stress or rate
     return cfg_.phase_change.enabled && cfg_.phase_change.criterion != ErosionCriterion::Viscosity && bed_.cells() > 0;
   }
+  bool rate_erosion() const { return stress_erosion() && cfg_.phase_change.criterion == ErosionCriterion::Rate; }
   std::vector<std::string> notes_;
 
   StepCounters counters_;

@@ -24,7 +24,7 @@ void Simulation<D>::change_phase() {
   // its eroded surface (physics/erosion_by_stress.hpp), a mobile one deposits by its
   // rheology as before
   const bool by_stress = stress_erosion();
-  if (by_stress && cfg_.phase_change.criterion == ErosionCriterion::Rate)
+  if (rate_erosion())
     erosion_.erode(P_, materials_, bed_, bed_force_, gravity_, cfg_.dp, dt, cfg_.phase_change.failure_time,
                    P_.at_rest, failed_);
   else if (by_stress)
