@@ -38,7 +38,9 @@ if(DEBRISFLOW_SANITIZE)
   add_link_options(-fsanitize=${DEBRISFLOW_SANITIZE})
 endif()
 if(DEBRISFLOW_NATIVE)
-  add_compile_options(-march=native)
+  # wider vectors, the same arithmetic: no fused multiply-adds, so a native build's results
+  # are bit for bit the portable build's (docs/performance.md, "Native builds")
+  add_compile_options(-march=native -ffp-contract=off)
 endif()
 # sqrt is exact either way; without errno to set, the compiler may vectorise it (the
 # pair loops' kernel factors, core/neighbour_batch.hpp)

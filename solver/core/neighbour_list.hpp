@@ -112,7 +112,30 @@ class NeighbourList {
     const std::uint32_t* list = blocks_[i >> kBlockBits].data();
     const std::uint32_t end = offset_[i], first = begin(i);
     b.start(end - first);
-    for (std::uint32_t k = first; k < end; ++k) offer(list[k]);
+    if (periodic_) {
+      for (std::uint32_t k = first; k < end; ++k) offer(list[k]);
+      return;
+    }
+    // offer() without the periodic images, on raw pointers and the support in a local:
+    // the stores into the batch could otherwise alias this list's members and x's storage,
+    // which the compiler would then load again for every candidate
+    const Real s2 = support2_;
+    const Vec<D>* __restrict xs = x.data();
+    std::uint32_t* __restrict jo = b.j.data();
+    Real* __restrict r2o = b.r2.data();
+    Real* __restrict ro[D];
+    for (int a = 0; a < D; ++a) ro[a] = b.r[a].data();
+    std::size_t n = 0;
+    for (std::uint32_t k = first; k < end; ++k) {
+      const std::uint32_t j = list[k];
+      const Vec<D> r = xi - xs[j];
+      const Real r2 = r.squaredNorm();
+      jo[n] = j;
+      for (int a = 0; a < D; ++a) ro[a][n] = r[a];
+      r2o[n] = r2;
+      n += r2 < s2 ? 1u : 0u;
+    }
+    b.n = n;
   }
 
  private:

@@ -106,18 +106,40 @@ inline void common_pair_terms(std::size_t n, const Real* __restrict F, const Rea
 }
 
 // Neighbour j's share of what (1.1) and the diffusion take, into entry k: v_i - v_j,
-// rho_j, 1/rho_j, m_j, its phase, and whether it is of i's material.
+// rho_j, 1/rho_j, m_j, its phase, and whether it is of i's material. The arrays' addresses
+// are taken once, into this local object: a byte stored through a pointer may alias any
+// memory, so through the vectors themselves every address would be loaded again for each
+// neighbour.
 template <int D>
-inline void gather_density_inputs(const Particles<D>& P, std::uint32_t j, std::size_t k, const ForcePairInputs<D>& in,
-                                  ForcePairs<D>& out) {
-  const Vec<D>& vj = P.v[j];
-  for (int a = 0; a < D; ++a) out.v[a][k] = in.vi[a] - vj[a];
-  out.rho[k] = P.rho[j];
-  out.inv_rho[k] = P.inv_rho[j];
-  out.mass[k] = P.mass[j];
-  out.phase[k] = P.phase[j];
-  out.same_material[k] = P.material[j] == in.material_i;
-}
+struct DensityGather {
+  const Vec<D>* v;
+  const Real *rho, *inv_rho, *mass;
+  const Phase* phase;
+  const std::uint8_t* material;
+  Real* out_v[D];
+  Real *out_rho, *out_inv_rho, *out_mass;
+  Phase* out_phase;
+  std::uint8_t* out_same;
+  Vec<D> vi;
+  std::uint8_t material_i;
+
+  DensityGather(const Particles<D>& P, const ForcePairInputs<D>& in, ForcePairs<D>& out)
+      : v(P.v.data()), rho(P.rho.data()), inv_rho(P.inv_rho.data()), mass(P.mass.data()), phase(P.phase.data()),
+        material(P.material.data()), out_rho(out.rho.data()), out_inv_rho(out.inv_rho.data()),
+        out_mass(out.mass.data()), out_phase(out.phase.data()), out_same(out.same_material.data()), vi(in.vi),
+        material_i(in.material_i) {
+    for (int a = 0; a < D; ++a) out_v[a] = out.v[a].data();
+  }
+  void operator()(std::uint32_t j, std::size_t k) const {
+    const Vec<D>& vj = v[j];
+    for (int a = 0; a < D; ++a) out_v[a][k] = vi[a] - vj[a];
+    out_rho[k] = rho[j];
+    out_inv_rho[k] = inv_rho[j];
+    out_mass[k] = mass[j];
+    out_phase[k] = phase[j];
+    out_same[k] = material[j] == material_i;
+  }
+};
 
 // terms::diffusion, less Fourtakas' rho^H_ji, for the n pairs of the batch (out.rho,
 // out.mass and out.inv_rho gathered)
@@ -152,23 +174,47 @@ template <int D>
 void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForcePairInputs<D>& in, ForcePairs<D>& out) {
   const std::size_t n = b.n;
   out.reserve(b.j.size());
+  const detail::DensityGather<D> gather(P, in, out);
+  const std::uint32_t* js = b.j.data();
+  const Real* pj = P.p.data();
+  Real* po = out.p.data();
   for (std::size_t k = 0; k < n; ++k) {  // the gather
-    const std::uint32_t j = b.j[k];
-    const Vec<D>& vj = P.v[j];
-    detail::gather_density_inputs(P, j, k, in, out);
-    out.p[k] = P.p[j];
-    if (in.viscous_velocity) {  // selects, not branches (a wall's mu_i + mu_i is its 2 mu_i exactly)
-      const bool mobile_j = moves(out.phase[k]);
-      const Vec<D>& shown = mobile_j || !in.wall_velocity ? vj : P.v_wall[j];
-      for (int a = 0; a < D; ++a) out.visc_v[a][k] = in.vi[a] - shown[a];
-      if (in.morris) out.mu_sum[k] = in.mu_i + (mobile_j ? in.mu_eff[j] : in.mu_i);
+    const std::uint32_t j = js[k];
+    gather(j, k);
+    po[k] = pj[j];
+  }
+  const Vec<D>* v = P.v.data();
+  const Vec<D>* v_wall = P.v_wall.data();
+  const Phase* phase = out.phase.data();
+  const Vec<D> vi = in.vi;  // locals: a store into the arrays could alias `in`
+  const bool wall_velocity = in.wall_velocity, free_slip_walls = in.free_slip_walls, mobile_i = in.mobile_i;
+  if (in.viscous_velocity) {  // selects, not branches (a wall's mu_i + mu_i is its 2 mu_i exactly)
+    Real* visc_v[D];
+    for (int a = 0; a < D; ++a) visc_v[a] = out.visc_v[a].data();
+    Real* mu_sum = out.mu_sum.data();
+    const bool morris = in.morris;
+    const Real mu_i = in.mu_i;
+    const Real* mu_eff = in.mu_eff;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t j = js[k];
+      const bool mobile_j = moves(phase[k]);
+      const Vec<D>& shown = mobile_j || !wall_velocity ? v[j] : v_wall[j];
+      for (int a = 0; a < D; ++a) visc_v[a][k] = vi[a] - shown[a];
+      if (morris) mu_sum[k] = mu_i + (mobile_j ? mu_eff[j] : mu_i);
     }
-    if (in.gradient) {
-      const bool mobile_j = moves(out.phase[k]);
-      const bool own = !in.mobile_i || mobile_j;  // else a wall or the static bed, seen by a moving i
-      const Vec<D>& uj = own || !in.wall_velocity ? vj : P.v_wall[j];
-      const Real V_j = out.mass[k] * out.inv_rho[k];
-      for (int a = 0; a < D; ++a) out.vu[a][k] = own || !in.free_slip_walls ? V_j * (uj[a] - in.vi[a]) : 0.0;
+  }
+  if (in.gradient) {
+    Real* vu[D];
+    for (int a = 0; a < D; ++a) vu[a] = out.vu[a].data();
+    const Real* mass = out.mass.data();
+    const Real* inv_rho = out.inv_rho.data();
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t j = js[k];
+      const bool mobile_j = moves(phase[k]);
+      const bool own = !mobile_i || mobile_j;  // else a wall or the static bed, seen by a moving i
+      const Vec<D>& uj = own || !wall_velocity ? v[j] : v_wall[j];
+      const Real V_j = mass[k] * inv_rho[k];
+      for (int a = 0; a < D; ++a) vu[a][k] = own || !free_slip_walls ? V_j * (uj[a] - vi[a]) : 0.0;
     }
   }
   // raw pointers, so that the compiler sees the arrays do not overlap and vectorises
@@ -226,7 +272,8 @@ void density_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const Forc
                    ForcePairs<D>& out) {
   const std::size_t n = b.n;
   out.reserve(b.j.size());
-  for (std::size_t k = 0; k < n; ++k) detail::gather_density_inputs(P, b.j[k], k, in, out);
+  const detail::DensityGather<D> gather(P, in, out);
+  for (std::size_t k = 0; k < n; ++k) gather(b.j[k], k);
   const Real* __restrict F = b.F.data();
   const Real* __restrict m = out.mass.data();
   const Real* __restrict irho = out.inv_rho.data();

@@ -201,13 +201,16 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           BasalFriction::Wall<D> wall;  // the walls around i, for the basal friction
           BasalFriction::Wall<D> bed;   // the static bed around i, the same
           Real signal = 0;
-          for (std::size_t k = 0; k < batch.n; ++k) {
+          // pair k's share, a lambda called in a loop: g++ compiles the body far better so
+          // than written in the loop (the 3-D dam break 1.5 times faster; the same
+          // arithmetic in the same order, so bit for bit the same results)
+          const auto add_pair = [&](std::size_t k) {
             [[maybe_unused]] const std::size_t j = batch.j[k];
             const Phase ph_j = pairs.phase[k];
             const bool mobile_j = moves(ph_j);
-            if (!mobile_i && !mobile_j) continue;  // two walls: nothing happens
+            if (!mobile_i && !mobile_j) return;  // two walls: nothing happens
             add_density_rate(drho, pairs, k, diffuses);  // (1.1)
-            if (!mobile_i) continue;
+            if (!mobile_i) return;
 
             Vec<D> grad, v_visc;
             for (int a = 0; a < D; ++a) {
@@ -240,7 +243,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               }
             }
             if constexpr (artificial) {
-              if (coulomb_wall) continue;  // free slip: no drag but the friction
+              if (coulomb_wall) return;  // free slip: no drag but the friction
               if (one_sound_speed) {
                 acc += pairs.artificial[k] * grad;
               } else {
@@ -248,7 +251,8 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
                 acc += terms::artificial_viscosity<D>(m_j, num.alpha, c_bar, 0.5 * (rho_i + pairs.rho[k]), mu, grad);
               }
             }
-          }
+          };
+          for (std::size_t k = 0; k < batch.n; ++k) add_pair(k);
           if (friction.on && mobile_i && (wall.weight > 0 || bed.weight > 0)) {  // next to a wall or bed
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
             const Real lambda_i = lambda.empty() ? 0.0 : lambda[i];  // none without a viscoplastic material
