@@ -14,7 +14,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DEBRISFLOW_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
-option(DEBRISFLOW_NATIVE "Optimise for the build machine's processor (-march=native)" OFF)
+# on by default: the build machine's vector width (AVX2, AVX-512) for the pair loops, the
+# same results bit for bit; off (the `portable` preset) for binaries that must run on
+# other processors, e.g. a cluster whose nodes differ from the machine that builds
+option(DEBRISFLOW_NATIVE "Optimise for the build machine's processor (-march=native)" ON)
 set(DEBRISFLOW_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
