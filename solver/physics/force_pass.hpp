@@ -201,9 +201,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           BasalFriction::Wall<D> wall;  // the walls around i, for the basal friction
           BasalFriction::Wall<D> bed;   // the static bed around i, the same
           Real signal = 0;
-          // pair k's share, a lambda called in a loop: g++ compiles the body far better so
-          // than written in the loop (the 3-D dam break 1.5 times faster; the same
-          // arithmetic in the same order, so bit for bit the same results)
+          // pair k's share, a lambda called in a loop: g++ 12 compiles the body far better
+          // so than written in the loop (the 3-D dam break 1.65 times faster, portable
+          // build; the same arithmetic in the same order: bit for bit the same results)
           const auto add_pair = [&](std::size_t k) {
             [[maybe_unused]] const std::size_t j = batch.j[k];
             const Phase ph_j = pairs.phase[k];
