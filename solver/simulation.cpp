@@ -103,12 +103,16 @@ void Simulation<D>::evaluate_rates() {
     P_.inv_rho[i] = 1.0 / P_.rho[i];
     P_.active[i] = moves(P_.phase[i]) || nlist_.any_listed(i, [&](std::size_t j) { return moves(P_.phase[j]); });
   });
+  if (split_at_build_ != nlist_.builds()) {  // the pair passes' thread ranges, by what is active
+    nlist_.split([&](std::size_t i) { return P_.active[i] != 0; });
+    split_at_build_ = nlist_.builds();
+  }
   if (cfg_.numerics.boundary == BoundaryModel::Extrapolated) {
     // boundary particles take the pressure of the fluid around them, and the density
     // that goes with it; so does a static bed with a Coulomb surface (walls.slip:
     // coulomb) where something moves near it: the friction's normal stress is the load
     const bool bed_walls = friction_.on;
-    for_each_particle(P_.size(), [&](std::size_t i) {
+    for_each_particle_balanced(nlist_.ranges(), P_.size(), [&](std::size_t i) {
       const bool wall = P_.phase[i] == Phase::Boundary ||
                         (bed_walls && P_.phase[i] == Phase::SedimentStatic && P_.active[i]);
       if (!wall) return;
@@ -121,7 +125,7 @@ void Simulation<D>::evaluate_rates() {
     });
   }
   if (viscous_walls_)  // no-slip velocity the walls show in the viscous terms
-    for_each_particle(P_.size(), [&](std::size_t i) {
+    for_each_particle_balanced(nlist_.ranges(), P_.size(), [&](std::size_t i) {
       P_.v_wall[i] = moves(P_.phase[i]) || !P_.active[i] ? Vec<D>::Zero() : wall_velocity(i, P_, nlist_, kernel_);
     });
   if (!lagged_rheology_) {

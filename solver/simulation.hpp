@@ -81,6 +81,7 @@ class Simulation final : public Solver {
   WendlandC2<D> kernel_;
   CellGrid<D> grid_;  // cells of support + skin, for building the lists
   NeighbourList<D> nlist_;
+  std::size_t split_at_build_ = 0;  // the build whose lists nlist_ last split among the threads
   BedGrid<D> bed_;
   Vec<D> gravity_;
   Real eta2_;

@@ -20,7 +20,8 @@ add_executable(debrisflow_unit_tests
   unit/pore_pressure_test.cpp
   unit/rheology_test.cpp
   unit/run_estimate_test.cpp
-  unit/tait_test.cpp)
+  unit/tait_test.cpp
+  unit/thread_ranges_test.cpp)
 target_include_directories(debrisflow_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(debrisflow_unit_tests PRIVATE debrisflow_core debrisflow_app GTest::gtest_main debrisflow_warnings)
 target_compile_definitions(debrisflow_unit_tests PRIVATE ${DF_TEST_DEFS})

@@ -21,6 +21,7 @@
 #include "core/cell_walk.hpp"
 #include "core/domain.hpp"
 #include "core/neighbour_batch.hpp"
+#include "core/parallel.hpp"
 #include "core/types.hpp"
 
 #include <algorithm>
@@ -48,6 +49,13 @@ class NeighbourList {
     return total;
   }
   std::size_t builds() const { return builds_; }
+  // Splits the particles among the threads by their cost in a pair pass (the candidates
+  // of each particle for which busy(i) holds: the others have nothing to compute) into the
+  // ranges the pair passes take, until the next build. Before a split the passes share
+  // the particles out as they go (a dynamic schedule); either gives the same results.
+  template <class Busy>
+  void split(Busy&& busy);
+  const ThreadRanges& ranges() const { return ranges_; }
 
   // Builds the lists for positions x, sorted by the grid's last sort_order. Pairs of two
   // particles for which wall(i) is true are left out (two fixed walls exchange nothing).
@@ -326,6 +334,7 @@ class NeighbourList {
   std::vector<std::uint32_t> offset_;               // size n: end of each list in its block
   std::vector<std::vector<std::uint32_t>> blocks_;  // the lists, block by block
   std::vector<Vec<D>> x_ref_;  // positions at the last build
+  ThreadRanges ranges_;
   std::size_t builds_ = 0;
 };
 

@@ -31,6 +31,7 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
   };
   x_ref_ = x;
   ++builds_;
+  ranges_ = ThreadRanges{};  // split again by split()
   if (search_ != NeighbourSearch::Lists) {  // no lists: each visit walks the grid (core/cell_walk.hpp)
     static std::atomic<std::uint64_t> builds_of_all{0};
     grid_ = &grid;
@@ -94,6 +95,23 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     // a block that outgrew its array doubled it: give back what is more than 1/8 spare
     if (list.capacity() > list.size() + list.size() / 8 + 1024) list.shrink_to_fit();
   });
+}
+
+template <int D>
+template <class Busy>
+void NeighbourList<D>::split(Busy&& busy) {
+  const std::size_t n = x_ref_.size();
+  // a busy particle's share of a pair pass: its candidates, and as much as 8 of them for
+  // what it does once; one that is not busy costs about as much as one candidate
+  const auto candidates = [&](std::size_t i) -> double {
+    switch (search_) {
+      case NeighbourSearch::Lists: return offset_[i] - begin(i);
+      case NeighbourSearch::Cells: return 64.0 * (mask_begin_[i + 1] - mask_begin_[i]);
+      case NeighbourSearch::Walk: return kind_[i] & kWalks ? 64.0 : 0.0;
+    }
+    return 0.0;
+  };
+  ranges_.balance(n, max_threads(), [&](std::size_t i) { return busy(i) ? 8.0 + candidates(i) : 1.0; });
 }
 
 template <int D>

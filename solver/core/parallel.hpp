@@ -7,8 +7,10 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #ifdef _OPENMP
@@ -47,6 +49,82 @@ void for_each_particle_balanced(std::size_t n, Fn&& fn) {
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::ptrdiff_t i = 0; i < count; ++i) fn(static_cast<std::size_t>(i));
+}
+
+// Consecutive ranges of particles, one a thread, of about equal cost (NeighbourList::split
+// sets them after each build, by the candidates of the particles that compute). A thread
+// that takes the same range pass after pass finds its particles' fields in its own cache:
+// on this project's 2-core VM, at times (whatever the host does with its two vCPUs), the
+// dynamic schedule, which hands chunks to either thread, made the 2-D dam break 1.26
+// times slower (docs/performance.md).
+class ThreadRanges {
+ public:
+  // splits [0, n) into `parts` ranges of about equal sum of cost(i)
+  template <class Cost>
+  void balance(std::size_t n, int parts, Cost&& cost) {
+    first_.assign(static_cast<std::size_t>(std::max(parts, 1)) + 1, n);
+    first_[0] = 0;
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i) total += cost(i);
+    double sum = 0;
+    std::size_t part = 1;
+    for (std::size_t i = 0; i < n && part + 1 < first_.size(); ++i) {
+      sum += cost(i);
+      while (part + 1 < first_.size() && sum >= total * static_cast<double>(part) / (first_.size() - 1))
+        first_[part++] = i + 1;
+    }
+    n_ = n;
+  }
+  // whether the ranges split n particles among `parts` threads
+  bool fit(std::size_t n, int parts) const {
+    return n == n_ && first_.size() == static_cast<std::size_t>(parts) + 1;
+  }
+  std::size_t first(int part) const { return first_[static_cast<std::size_t>(part)]; }
+
+ private:
+  std::vector<std::size_t> first_;  // range k is [first_[k], first_[k + 1])
+  std::size_t n_ = 0;
+};
+
+// fn(i) for i in [0, n): thread k takes range k of `ranges` chunk by chunk, then helps
+// the others with what is left of theirs (so the ranges' misestimates cost no waiting);
+// where the ranges do not fit n and the team, the dynamic schedule above
+template <class Fn>
+void for_each_particle_balanced(const ThreadRanges& ranges, std::size_t n, Fn&& fn) {
+  constexpr std::size_t kChunk = 64;
+  struct alignas(64) Next {  // the first particle of a range not yet handed out
+    std::atomic<std::size_t> at;
+  };
+  const int parts = max_threads();
+  if (!ranges.fit(n, parts)) {
+    for_each_particle_balanced(n, fn);
+    return;
+  }
+  const std::unique_ptr<Next[]> next(new Next[static_cast<std::size_t>(parts)]);
+  for (int k = 0; k < parts; ++k) next[static_cast<std::size_t>(k)].at.store(ranges.first(k), std::memory_order_relaxed);
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel
+  {
+#ifdef _OPENMP
+    const int team = omp_get_num_threads(), k = omp_get_thread_num();
+#else
+    const int team = 1, k = 0;
+#endif
+    if (team == parts) {
+      for (int s = 0; s < parts; ++s) {  // its own range first, then the others'
+        const int r = (k + s) % parts;
+        const std::size_t end = ranges.first(r + 1);
+        for (;;) {
+          const std::size_t b = next[static_cast<std::size_t>(r)].at.fetch_add(kChunk, std::memory_order_relaxed);
+          if (b >= end) break;
+          for (std::size_t i = b, e = std::min(b + kChunk, end); i < e; ++i) fn(i);
+        }
+      }
+    } else {  // a team of another size than asked for
+#pragma omp for schedule(dynamic, 256)
+      for (std::ptrdiff_t i = 0; i < count; ++i) fn(static_cast<std::size_t>(i));
+    }
+  }
 }
 
 // fn(b) for blocks b = 0..n-1 of uneven cost, one block at a time per thread.

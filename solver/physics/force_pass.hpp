@@ -144,7 +144,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
         constexpr bool morris = std::is_same_v<V, viscous::Morris>;
         constexpr bool tensor = std::is_same_v<V, viscous::StressTensor>;
         constexpr bool laminar = std::is_same_v<V, viscous::Laminar>;
-        for_each_particle_balanced(P.size(), [&](std::size_t i) {
+        for_each_particle_balanced(nlist.ranges(), P.size(), [&](std::size_t i) {
           const Phase ph_i = P.phase[i];
           const bool mobile_i = moves(ph_i);
           const Vec<D> vi = P.v[i];
@@ -284,7 +284,7 @@ void density_rate_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wen
                        const std::vector<Material>& materials, const NumericsConfig& num, Real eta2,
                        const Vec<D>& g, const Domain<D>& domain) {
   const detail::PassConstants<D> pass(num, kernel, eta2, g, domain);
-  for_each_particle_balanced(P.size(), [&](std::size_t i) {
+  for_each_particle_balanced(nlist.ranges(), P.size(), [&](std::size_t i) {
     if (pass.idle(P, i)) {
       P.drho[i] = 0;
       return;
