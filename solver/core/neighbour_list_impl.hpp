@@ -32,7 +32,7 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
   x_ref_ = x;
   ++builds_;
   ranges_ = ThreadRanges{};  // split again by split()
-  if (search_ != NeighbourSearch::Lists) {  // no lists: each visit walks the grid (core/cell_walk.hpp)
+  {  // the walk of the grid (core/cell_walk.hpp): the lists' build, or each visit without lists
     static std::atomic<std::uint64_t> builds_of_all{0};
     grid_ = &grid;
     build_id_ = ++builds_of_all;
@@ -76,7 +76,6 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     });
     return;
   }
-  const auto skip = [&](std::size_t i, std::size_t j) { return wall(i) && wall(j); };
   constexpr std::size_t block = std::size_t{1} << kBlockBits;
   const std::size_t nblocks = (n + block - 1) / block;
   offset_.resize(n);
@@ -86,9 +85,18 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     list.clear();
     const std::size_t end = std::min(n, (b + 1) * block);
     for (std::size_t i = b * block; i < end; ++i) {
-      if (!wall(i) || !only_walls_around(i))
-        grid.for_each_neighbour(i, x, [&](std::size_t j, const Vec<D>&, Real) {
-          if (!skip(i, j)) list.push_back(static_cast<std::uint32_t>(j));
+      const bool wall_i = wall(i);
+      // the grid's walk less the cells out of reach (as CellGrid::for_each_neighbour with
+      // its test, but without visiting what cannot be listed), and for a wall less the
+      // ranges of walls only: the same entries in the same order
+      if (!wall_i || !only_walls_around(i))
+        walk_of(i, [&](std::uint32_t first, std::uint32_t last, const Vec<D>& shift) {
+          if (wall_i && others[last] == others[first]) return;  // a wall lists no wall
+          const Vec<D> xi = x[i] + shift;
+          for (std::uint32_t j = first; j < last; ++j) {
+            const Vec<D> r = xi - x[j];
+            if (r.squaredNorm() < reach2_ && j != i && !(wall_i && wall(j))) list.push_back(j);
+          }
         });
       offset_[i] = static_cast<std::uint32_t>(list.size());  // 2^10 lists: far below 2^32
     }
