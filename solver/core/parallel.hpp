@@ -43,18 +43,11 @@ void for_each_particle(std::size_t n, Fn&& fn) {
   for (std::ptrdiff_t i = 0; i < count; ++i) fn(static_cast<std::size_t>(i));
 }
 
-// Same, with a dynamic schedule for loops whose cost varies a lot per particle.
-template <class Fn>
-void for_each_particle_balanced(std::size_t n, Fn&& fn) {
-  const auto count = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::ptrdiff_t i = 0; i < count; ++i) fn(static_cast<std::size_t>(i));
-}
-
-// Consecutive ranges of particles, one a thread, of about equal cost (NeighbourList::split
+// For loops whose cost varies a lot per particle (the pair passes, below): consecutive
+// ranges of particles, one a thread, of about equal cost (NeighbourList::split
 // sets them after each build, by the candidates of the particles that compute). A thread
 // that takes the same range pass after pass finds its particles' fields in its own cache:
-// on this project's 2-core VM, at times (whatever the host does with its two vCPUs), the
+// on this project's 2-core VM, at times (whatever the host does with its two vCPUs), a
 // dynamic schedule, which hands chunks to either thread, made the 2-D dam break 1.26
 // times slower (docs/performance.md).
 class ThreadRanges {
@@ -80,6 +73,7 @@ class ThreadRanges {
     return n == n_ && first_.size() == static_cast<std::size_t>(parts) + 1;
   }
   std::size_t first(int part) const { return first_[static_cast<std::size_t>(part)]; }
+  int parts() const { return static_cast<int>(first_.size()) - 1; }
 
  private:
   std::vector<std::size_t> first_;  // range k is [first_[k], first_[k + 1])
@@ -87,42 +81,38 @@ class ThreadRanges {
 };
 
 // fn(i) for i in [0, n): thread k takes range k of `ranges` chunk by chunk, then helps
-// the others with what is left of theirs (so the ranges' misestimates cost no waiting);
-// where the ranges do not fit n and the team, the dynamic schedule above
+// the others with what is left of theirs (so the ranges' misestimates cost no waiting,
+// and a team of another size still does every range); ranges that do not split n are one
+// range [0, n), shared out chunk by chunk. fn is called from one place (its body is
+// compiled once).
 template <class Fn>
 void for_each_particle_balanced(const ThreadRanges& ranges, std::size_t n, Fn&& fn) {
   constexpr std::size_t kChunk = 64;
   struct alignas(64) Next {  // the first particle of a range not yet handed out
     std::atomic<std::size_t> at;
+    std::size_t end;
   };
-  const int parts = max_threads();
-  if (!ranges.fit(n, parts)) {
-    for_each_particle_balanced(n, fn);
-    return;
-  }
+  const int parts = ranges.parts() > 0 && ranges.fit(n, ranges.parts()) ? ranges.parts() : 1;
   const std::unique_ptr<Next[]> next(new Next[static_cast<std::size_t>(parts)]);
-  for (int k = 0; k < parts; ++k) next[static_cast<std::size_t>(k)].at.store(ranges.first(k), std::memory_order_relaxed);
-  const auto count = static_cast<std::ptrdiff_t>(n);
+  for (int r = 0; r < parts; ++r) {
+    Next& x = next[static_cast<std::size_t>(r)];
+    x.at.store(parts > 1 ? ranges.first(r) : 0, std::memory_order_relaxed);
+    x.end = parts > 1 ? ranges.first(r + 1) : n;
+  }
 #pragma omp parallel
   {
 #ifdef _OPENMP
-    const int team = omp_get_num_threads(), k = omp_get_thread_num();
+    const int k = omp_get_thread_num();
 #else
-    const int team = 1, k = 0;
+    const int k = 0;
 #endif
-    if (team == parts) {
-      for (int s = 0; s < parts; ++s) {  // its own range first, then the others'
-        const int r = (k + s) % parts;
-        const std::size_t end = ranges.first(r + 1);
-        for (;;) {
-          const std::size_t b = next[static_cast<std::size_t>(r)].at.fetch_add(kChunk, std::memory_order_relaxed);
-          if (b >= end) break;
-          for (std::size_t i = b, e = std::min(b + kChunk, end); i < e; ++i) fn(i);
-        }
+    for (int s = 0; s < parts; ++s) {  // its own range first, then the others'
+      Next& x = next[static_cast<std::size_t>((k + s) % parts)];
+      for (;;) {
+        const std::size_t b = x.at.fetch_add(kChunk, std::memory_order_relaxed);
+        if (b >= x.end) break;
+        for (std::size_t i = b, e = std::min(b + kChunk, x.end); i < e; ++i) fn(i);
       }
-    } else {  // a team of another size than asked for
-#pragma omp for schedule(dynamic, 256)
-      for (std::ptrdiff_t i = 0; i < count; ++i) fn(static_cast<std::size_t>(i));
     }
   }
 }

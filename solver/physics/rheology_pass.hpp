@@ -67,7 +67,7 @@ void rheology_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wendlan
   detail::for_each_material_laws(materials, yield_ratio, [&](std::size_t k, const Material& mat,
                                                              const LawContext& context, const auto& flow,
                                                              const auto& yield) {
-    for_each_particle_balanced(P.size(), [&](std::size_t i) {
+    for_each_particle_balanced(nlist.ranges(), P.size(), [&](std::size_t i) {
       if (P.material[i] != k) return;
       const Phase ph = P.phase[i];
       if (ph == Phase::Boundary) {

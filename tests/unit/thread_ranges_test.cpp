@@ -61,7 +61,7 @@ TEST(ThreadRanges, LoopVisitsEachParticleOnce) {
     ThreadRanges fitting;
     fitting.balance(n, max_threads(), [&](std::size_t i) { return cost(i, n); });
     expect_each_once(fitting, n);
-    ThreadRanges other_team;  // split for another team: the dynamic schedule
+    ThreadRanges other_team;  // split for another team: every range done all the same
     other_team.balance(n, max_threads() + 1, [&](std::size_t i) { return cost(i, n); });
     expect_each_once(other_team, n);
     expect_each_once(ThreadRanges{}, n);  // never split
