@@ -274,7 +274,13 @@ class NeighbourList {
     return found;
   }
 
-  // cells, walk: the grid's ranges of i's walk at the build (core/cell_walk.hpp)
+  // fn(j, q) for each j that i's list holds at the build (within the reach, not i, for a
+  // wall not a wall), q its place in i's walk: the lists' entries, the cells' mask bits
+  template <class Wall, class Fn>
+  void for_each_listed_at_build(std::size_t i, const std::vector<Vec<D>>& x, Wall& wall,
+                                const std::vector<std::uint32_t>& others, Fn&& fn) const;
+
+  // the grid's ranges of i's walk at the build (core/cell_walk.hpp)
   template <class Fn>
   void walk_of(std::size_t i, Fn&& fn) const {
     cell_walk(*grid_, build_id_, x_ref_[i], reach2_, fn);
@@ -327,8 +333,8 @@ class NeighbourList {
   Real reach2_ = 0;                              // (support + skin)^2, the build's reach
   std::vector<std::uint32_t> mask_begin_;        // cells: size n + 1, each particle's first word in masks_
   std::vector<std::uint64_t> masks_;             // cells: one bit per candidate of each particle's walk
-  const CellGrid<D>* grid_ = nullptr;            // cells, walk: the grid of the last build
-  std::uint64_t build_id_ = 0;                   // cells, walk: the last build's number among all builds
+  const CellGrid<D>* grid_ = nullptr;            // the grid of the last build
+  std::uint64_t build_id_ = 0;                   // the last build's number among all builds
   std::vector<std::uint8_t> kind_;               // walk: kWalks (not a wall among walls), kWall
   std::vector<std::uint32_t> others_;            // walk: non-wall particles among the first k, size n + 1
   std::vector<std::uint32_t> offset_;               // size n: end of each list in its block

@@ -12,10 +12,10 @@ namespace df {
 // One scan of the cells, block by block of consecutive particles, each particle gathering
 // its own into its block's array (which keeps its capacity from the last build, so a
 // build seldom allocates, and holds at most 1/8 spare): each list is in the order of the
-// cell walk whatever the thread count, and the lists are held once. A wall particle whose cells hold nothing but walls
-// lists nothing and walks nothing (most of a long flume's floor, whose walk was a third
-// of a 3-D run's time): a count of the non-wall particles before each index tells, range
-// by range.
+// cell walk whatever the thread count, and the lists are held once. A wall particle whose
+// cells hold nothing but walls lists nothing and tests nothing (most of a long flume's
+// floor, whose walk was a third of a 3-D run's time): a count of the non-wall particles
+// before each index tells, range by range.
 template <int D>
 template <class Wall>
 void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall) {
@@ -62,17 +62,8 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     for_each_particle(n, [&](std::size_t i) {
       if (mask_begin_[i + 1] == mask_begin_[i]) return;
       std::uint64_t* mask = masks_.data() + mask_begin_[i];
-      const bool wall_i = wall(i);
-      std::uint32_t q = 0;
-      walk_of(i, [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
-        // the grid's own test (CellGrid::visit_range), so the marked are the list's entries
-        const Vec<D> xi = x[i] + shift;
-        for (std::uint32_t j = b; j < e; ++j, ++q) {
-          if (j == i || (wall_i && wall(j))) continue;
-          const Vec<D> r = xi - x[j];
-          if (r.squaredNorm() < reach2_) mask[q >> 6] |= std::uint64_t{1} << (q & 63u);
-        }
-      });
+      for_each_listed_at_build(i, x, wall, others,
+                               [&](std::uint32_t, std::uint32_t q) { mask[q >> 6] |= std::uint64_t{1} << (q & 63u); });
     });
     return;
   }
@@ -85,23 +76,31 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     list.clear();
     const std::size_t end = std::min(n, (b + 1) * block);
     for (std::size_t i = b * block; i < end; ++i) {
-      const bool wall_i = wall(i);
-      // the grid's walk less the cells out of reach (as CellGrid::for_each_neighbour with
-      // its test, but without visiting what cannot be listed), and for a wall less the
-      // ranges of walls only: the same entries in the same order
-      if (!wall_i || !only_walls_around(i))
-        walk_of(i, [&](std::uint32_t first, std::uint32_t last, const Vec<D>& shift) {
-          if (wall_i && others[last] == others[first]) return;  // a wall lists no wall
-          const Vec<D> xi = x[i] + shift;
-          for (std::uint32_t j = first; j < last; ++j) {
-            const Vec<D> r = xi - x[j];
-            if (r.squaredNorm() < reach2_ && j != i && !(wall_i && wall(j))) list.push_back(j);
-          }
-        });
+      for_each_listed_at_build(i, x, wall, others, [&](std::uint32_t j, std::uint32_t) { list.push_back(j); });
       offset_[i] = static_cast<std::uint32_t>(list.size());  // 2^10 lists: far below 2^32
     }
     // a block that outgrew its array doubled it: give back what is more than 1/8 spare
     if (list.capacity() > list.size() + list.size() / 8 + 1024) list.shrink_to_fit();
+  });
+}
+
+// The grid's walk around i at the build less the cells out of reach (core/cell_walk.hpp;
+// CellGrid::for_each_neighbour's test on what is left): the same entries in the same
+// order as a visit of all the cells. A wall passes over the ranges of walls only, so a
+// wall among walls tests nothing (most of a long flume's floor).
+template <int D>
+template <class Wall, class Fn>
+void NeighbourList<D>::for_each_listed_at_build(std::size_t i, const std::vector<Vec<D>>& x, Wall& wall,
+                                                const std::vector<std::uint32_t>& others, Fn&& fn) const {
+  const bool wall_i = wall(i);
+  std::uint32_t q = 0;  // place in the walk of the range's first particle
+  walk_of(i, [&](std::uint32_t first, std::uint32_t last, const Vec<D>& shift) {
+    if (!wall_i || others[last] != others[first]) {  // a wall lists no wall
+      const Vec<D> xi = x[i] + shift;
+      for (std::uint32_t j = first; j < last; ++j)
+        if (j != i && !(wall_i && wall(j)) && (xi - x[j]).squaredNorm() < reach2_) fn(j, q + (j - first));
+    }
+    q += last - first;
   });
 }
 

@@ -73,7 +73,7 @@ class ThreadRanges {
     return n == n_ && first_.size() == static_cast<std::size_t>(parts) + 1;
   }
   std::size_t first(int part) const { return first_[static_cast<std::size_t>(part)]; }
-  int parts() const { return static_cast<int>(first_.size()) - 1; }
+  int parts() const { return first_.empty() ? 0 : static_cast<int>(first_.size()) - 1; }
 
  private:
   std::vector<std::size_t> first_;  // range k is [first_[k], first_[k + 1])
@@ -92,12 +92,13 @@ void for_each_particle_balanced(const ThreadRanges& ranges, std::size_t n, Fn&& 
     std::atomic<std::size_t> at;
     std::size_t end;
   };
-  const int parts = ranges.parts() > 0 && ranges.fit(n, ranges.parts()) ? ranges.parts() : 1;
+  const bool split = ranges.fit(n, ranges.parts());
+  const int parts = split ? ranges.parts() : 1;
   const std::unique_ptr<Next[]> next(new Next[static_cast<std::size_t>(parts)]);
   for (int r = 0; r < parts; ++r) {
     Next& x = next[static_cast<std::size_t>(r)];
-    x.at.store(parts > 1 ? ranges.first(r) : 0, std::memory_order_relaxed);
-    x.end = parts > 1 ? ranges.first(r + 1) : n;
+    x.at.store(split ? ranges.first(r) : 0, std::memory_order_relaxed);
+    x.end = split ? ranges.first(r + 1) : n;
   }
 #pragma omp parallel
   {

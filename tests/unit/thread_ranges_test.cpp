@@ -1,6 +1,6 @@
 // ThreadRanges (core/parallel.hpp): consecutive ranges that cover every particle once, of
-// about equal cost, and the loop over them visits each index once whatever the team (the
-// ranges' own, or the dynamic schedule where they do not fit it).
+// about equal cost, and the loop over them visits each index once whatever the team
+// (ranges split for it or for another team), and with ranges that do not split n.
 #include "core/parallel.hpp"
 
 #include <gtest/gtest.h>
