@@ -98,11 +98,16 @@ void Simulation<D>::step() {
 // Rates of change at the current state: rheology and yield, then the forces.
 template <int D>
 void Simulation<D>::evaluate_rates() {
-  // walls (boundary, static bed) far from anything moving have nothing to compute
+  // walls (boundary, static bed) far from anything moving have nothing to compute; what
+  // is listed and what moves change only at a build and a phase change
+  const bool find_active = active_at_build_ != nlist_.builds() || phases_changed_;
   for_each_particle(P_.size(), [&](std::size_t i) {
     P_.inv_rho[i] = 1.0 / P_.rho[i];
-    P_.active[i] = moves(P_.phase[i]) || nlist_.any_listed(i, [&](std::size_t j) { return moves(P_.phase[j]); });
+    if (find_active)
+      P_.active[i] = moves(P_.phase[i]) || nlist_.any_listed(i, [&](std::size_t j) { return moves(P_.phase[j]); });
   });
+  active_at_build_ = nlist_.builds();
+  phases_changed_ = false;
   if (split_at_build_ != nlist_.builds()) {  // the pair passes' thread ranges, by what is active
     nlist_.split([&](std::size_t i) { return P_.active[i] != 0; });
     split_at_build_ = nlist_.builds();

@@ -82,6 +82,9 @@ class Simulation final : public Solver {
   CellGrid<D> grid_;  // cells of support + skin, for building the lists
   NeighbourList<D> nlist_;
   std::size_t split_at_build_ = 0;  // the build whose lists nlist_ last split among the threads
+  // the build whose lists P_.active was found from, and whether a phase changed since
+  std::size_t active_at_build_ = static_cast<std::size_t>(-1);
+  bool phases_changed_ = true;
   BedGrid<D> bed_;
   Vec<D> gravity_;
   Real eta2_;

@@ -45,6 +45,7 @@ void Simulation<D>::change_phase() {
   });
   info_.mobilised = reduce_sum<std::size_t>(P_.size(), 0, [&](std::size_t i) { return std::size_t{changed[i] == 1}; });
   info_.deposited = reduce_sum<std::size_t>(P_.size(), 0, [&](std::size_t i) { return std::size_t{changed[i] == 2}; });
+  if (info_.mobilised + info_.deposited > 0) phases_changed_ = true;  // P_.active is found again
 }
 
 // Gate particles whose release time has come are removed (the gate opens).

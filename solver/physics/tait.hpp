@@ -20,8 +20,9 @@ class Tait {
 
   Real pressure(Real rho) const { return b_ * (power(rho * inv_rho0_) - 1.0); }
 
-  // Inverse: the density at which the pressure is p.
-  Real density(Real p) const { return rho0_ * std::pow(1.0 + p / b_, 1.0 / gamma_); }
+  // Inverse: the density at which the pressure is p. At p = 0 (every idle wall, each
+  // evaluation) it is rho_0 without the call: pow(1, y) is exactly 1.
+  Real density(Real p) const { return p == 0 ? rho0_ : rho0_ * std::pow(1.0 + p / b_, 1.0 / gamma_); }
 
  private:
   Real power(Real r) const {
