@@ -139,7 +139,9 @@ struct CatalystSink::Impl {
     int found = -1;
     std::size_t at = 0;
     for (std::size_t k = 0; k < pipelines.size(); ++k) {
-      const std::string needle = "\"" + pipelines[k].script.string() + "\"";
+      // appended, not "\"" + path + "\"": g++ 12 warns falsely (-Wrestrict) on that
+      std::string needle(1, '"');
+      needle.append(pipelines[k].script.string()).push_back('"');
       const std::size_t pos = text.rfind(needle);
       if (pos != std::string::npos && (found < 0 || pos >= at)) {
         found = static_cast<int>(k);
