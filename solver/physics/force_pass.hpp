@@ -252,7 +252,44 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               }
             }
           };
-          for (std::size_t k = 0; k < batch.n; ++k) add_pair(k);
+          if (!mobile_i) {  // a wall or static bed: (1.1) from the moving neighbours alone
+            for (std::size_t k = 0; k < batch.n; ++k)
+              if (moves(pairs.phase[k])) add_density_rate(drho, pairs, k, diffuses);
+          } else if (!friction.on && !tensor && (!artificial || one_sound_speed) && (!laminar || one_viscosity)) {
+            // add_pair's arithmetic, in its order, with what it asks of each pair fixed
+            // for the whole loop and the arrays in locals (its branches on them cost a
+            // third of the loop in 2-D): bit for bit add_pair's sums
+            const std::size_t n = batch.n;
+            const Phase* __restrict ph = pairs.phase.data();
+            const std::uint8_t* __restrict same = pairs.same_material.data();
+            const Real* __restrict cont = pairs.continuity.data();
+            const Real* __restrict dif = pairs.diffusion.data();
+            const Real* __restrict mu = pairs.mu.data();
+            const Real* __restrict pres = pairs.pressure.data();
+            const Real* __restrict art = pairs.artificial.data();
+            const Real* __restrict viscous = pairs.viscous.data();
+            const Real* __restrict grad[D];
+            const Real* __restrict vv[D];
+            for (int a = 0; a < D; ++a) {
+              grad[a] = pairs.grad[a].data();
+              vv[a] = pairs.visc_v[a].data();
+            }
+            Real a_sum[D];
+            for (int a = 0; a < D; ++a) a_sum[a] = 0;
+            for (std::size_t k = 0; k < n; ++k) {
+              drho += cont[k];
+              if (diffuses && ph[k] != Phase::Boundary && same[k]) drho += dif[k];
+              signal = std::max(signal, std::abs(mu[k]));
+              for (int a = 0; a < D; ++a) a_sum[a] += pres[k] * grad[a][k];
+              if constexpr (morris || laminar)
+                for (int a = 0; a < D; ++a) a_sum[a] += viscous[k] * vv[a][k];
+              if constexpr (artificial)
+                for (int a = 0; a < D; ++a) a_sum[a] += art[k] * grad[a][k];
+            }
+            for (int a = 0; a < D; ++a) acc[a] = a_sum[a];
+          } else {
+            for (std::size_t k = 0; k < batch.n; ++k) add_pair(k);
+          }
           if (friction.on && mobile_i && (wall.weight > 0 || bed.weight > 0)) {  // next to a wall or bed
             const Real sigma_eff = mi.pore ? P.sigma_eff[i] : -1.0;  // an evolving pore pressure: sigma'
             const Real lambda_i = lambda.empty() ? 0.0 : lambda[i];  // none without a viscoplastic material
