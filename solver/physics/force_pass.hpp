@@ -257,8 +257,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               if (moves(pairs.phase[k])) add_density_rate(drho, pairs, k, diffuses);
           } else if (!friction.on && !tensor && (!artificial || one_sound_speed) && (!laminar || one_viscosity)) {
             // add_pair's arithmetic, in its order, with what it asks of each pair fixed
-            // for the whole loop and the arrays in locals (its branches on them cost a
-            // third of the loop in 2-D): bit for bit add_pair's sums
+            // for the whole loop and the arrays in locals: bit for bit add_pair's sums
+            // (the sum's share of the 2-D dam break's time 29 % with add_pair, 22-25 %
+            // with this; docs/performance.md)
             const std::size_t n = batch.n;
             const Phase* __restrict ph = pairs.phase.data();
             const std::uint8_t* __restrict same = pairs.same_material.data();
