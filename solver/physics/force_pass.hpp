@@ -261,10 +261,6 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             // (the sum's share of the 2-D dam break's time 29 % with add_pair, 22-25 %
             // with this; docs/performance.md)
             const std::size_t n = batch.n;
-            const Phase* __restrict ph = pairs.phase.data();
-            const std::uint8_t* __restrict same = pairs.same_material.data();
-            const Real* __restrict cont = pairs.continuity.data();
-            const Real* __restrict dif = pairs.diffusion.data();
             const Real* __restrict mu = pairs.mu.data();
             const Real* __restrict pres = pairs.pressure.data();
             const Real* __restrict art = pairs.artificial.data();
@@ -278,8 +274,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             Real a_sum[D];
             for (int a = 0; a < D; ++a) a_sum[a] = 0;
             for (std::size_t k = 0; k < n; ++k) {
-              drho += cont[k];
-              if (diffuses && ph[k] != Phase::Boundary && same[k]) drho += dif[k];
+              add_density_rate(drho, pairs, k, diffuses);  // (1.1)
               signal = std::max(signal, std::abs(mu[k]));
               for (int a = 0; a < D; ++a) a_sum[a] += pres[k] * grad[a][k];
               if constexpr (morris || laminar)
