@@ -23,21 +23,23 @@ struct ForcePairs {
   // gathered from the neighbours, in the batch's order
   std::vector<Real> v[D];     // v_i - v_j
   std::vector<Real> rho, inv_rho, mass, p;
-  std::vector<Real> visc_v[D];  // the velocity difference the viscous term takes (a wall's no-slip one)
+  std::vector<Real> visc_v[D];  // v_i - v_j with a wall's no-slip velocity (walls that show it)
   std::vector<Real> mu_sum;     // mu_i + mu_j (a wall mirrors mu_i)
-  std::vector<Real> vu[D];      // V_j (u_j - u_i), the velocity gradient's (lagged rheology)
   std::vector<Phase> phase;     // phase_j
   std::vector<std::uint8_t> same_material;  // material_j == material_i
   // computed
   std::vector<Real> grad[D];    // grad_i W_ij = F r
   std::vector<Real> continuity, mu, diffusion, pressure, artificial, viscous;
+  // the velocity difference the viscous term takes, by component: visc_v where the walls
+  // show their no-slip velocity, else v itself (the same values: no copy)
+  const Real* visc[D] = {};
+  Real grad_u[D][D] = {};  // grad u_i (3.3) over the batch, when in.gradient
 
   void reserve(std::size_t m) {
     if (rho.size() >= m) return;
     for (int a = 0; a < D; ++a) {
       v[a].resize(m);
       visc_v[a].resize(m);
-      vu[a].resize(m);
       grad[a].resize(m);
     }
     phase.resize(m);
@@ -168,6 +170,47 @@ inline void diffusion_terms(std::size_t n, const NeighbourBatch<D>& b, const For
     diffusion[k] = 2.0 * dhc * drho_ji * (-F[k] * r2[k]) / (r2[k] + eta2) * (m[k] * irho[k]);
   }
 }
+
+// grad u_i = sum_j V_j (u_j - u_i) (x) grad_i W_ij over the batch, in its order, into
+// out.grad_u (the lagged rheology's (3.3)), with u_j as the rheology pass takes it: a moving
+// i sees a wall's no-slip velocity and nothing of a free-slip wall; a static bed particle i
+// the true velocities. u_j - u_i is the gathered -(v_i - v_j), the same value (its sign of
+// zero aside: a +-0 product added to a sum that starts at +0 leaves it as it is), so this is
+// bit for bit velocity_gradient's sum (physics/operators.hpp), which passes over the pairs
+// whose u_j - u_i is 0.
+template <int D>
+inline void velocity_gradient(std::size_t n, const std::uint32_t* js, const Particles<D>& P,
+                              const ForcePairInputs<D>& in, ForcePairs<D>& out) {
+  const Vec<D>* v_wall = P.v_wall.data();
+  const Phase* phase = out.phase.data();
+  const Real* mass = out.mass.data();
+  const Real* inv_rho = out.inv_rho.data();
+  const Real* dv[D];
+  const Real* grad[D];
+  for (int a = 0; a < D; ++a) {
+    dv[a] = out.v[a].data();
+    grad[a] = out.grad[a].data();
+  }
+  const Vec<D> vi = in.vi;
+  const bool mobile_i = in.mobile_i, wall_velocity = in.wall_velocity, free_slip_walls = in.free_slip_walls;
+  Real L[D][D] = {};
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool own = !mobile_i || moves(phase[k]);  // else a wall or the static bed, seen by a moving i
+    if (!own && free_slip_walls) continue;          // its V_j (u_j - u_i) is 0
+    const Real V_j = mass[k] * inv_rho[k];
+    Real u[D];
+    if (own || !wall_velocity) {
+      for (int a = 0; a < D; ++a) u[a] = V_j * -dv[a][k];
+    } else {
+      const Vec<D>& uj = v_wall[js[k]];
+      for (int a = 0; a < D; ++a) u[a] = V_j * (uj[a] - vi[a]);
+    }
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) L[a][b] += u[a] * grad[b][k];
+  }
+  for (int a = 0; a < D; ++a)
+    for (int b = 0; b < D; ++b) out.grad_u[a][b] = L[a][b];
+}
 }  // namespace detail
 
 template <int D>
@@ -183,39 +226,34 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
     gather(j, k);
     po[k] = pj[j];
   }
-  const Vec<D>* v = P.v.data();
   const Vec<D>* v_wall = P.v_wall.data();
   const Phase* phase = out.phase.data();
   const Vec<D> vi = in.vi;  // locals: a store into the arrays could alias `in`
-  const bool wall_velocity = in.wall_velocity, free_slip_walls = in.free_slip_walls, mobile_i = in.mobile_i;
-  if (in.viscous_velocity) {  // selects, not branches (a wall's mu_i + mu_i is its 2 mu_i exactly)
-    Real* visc_v[D];
-    for (int a = 0; a < D; ++a) visc_v[a] = out.visc_v[a].data();
+  const bool wall_velocity = in.wall_velocity;
+  for (int a = 0; a < D; ++a) out.visc[a] = wall_velocity ? out.visc_v[a].data() : out.v[a].data();
+  if (in.viscous_velocity) {
     Real* mu_sum = out.mu_sum.data();
     const bool morris = in.morris;
     const Real mu_i = in.mu_i;
     const Real* mu_eff = in.mu_eff;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t j = js[k];
-      const bool mobile_j = moves(phase[k]);
-      const Vec<D>& shown = mobile_j || !wall_velocity ? v[j] : v_wall[j];
-      for (int a = 0; a < D; ++a) visc_v[a][k] = vi[a] - shown[a];
-      if (morris) mu_sum[k] = mu_i + (mobile_j ? mu_eff[j] : mu_i);
+    if (wall_velocity) {  // v_i - v_j, the gathered difference, but v_i - v_wall,j for a wall
+      Real* visc_v[D];
+      const Real* dv[D];
+      for (int a = 0; a < D; ++a) {
+        visc_v[a] = out.visc_v[a].data();
+        dv[a] = out.v[a].data();
+      }
+      for (std::size_t k = 0; k < n; ++k) {
+        if (moves(phase[k])) {
+          for (int a = 0; a < D; ++a) visc_v[a][k] = dv[a][k];
+        } else {
+          const Vec<D>& shown = v_wall[js[k]];
+          for (int a = 0; a < D; ++a) visc_v[a][k] = vi[a] - shown[a];
+        }
+      }
     }
-  }
-  if (in.gradient) {
-    Real* vu[D];
-    for (int a = 0; a < D; ++a) vu[a] = out.vu[a].data();
-    const Real* mass = out.mass.data();
-    const Real* inv_rho = out.inv_rho.data();
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t j = js[k];
-      const bool mobile_j = moves(phase[k]);
-      const bool own = !mobile_i || mobile_j;  // else a wall or the static bed, seen by a moving i
-      const Vec<D>& uj = own || !wall_velocity ? v[j] : v_wall[j];
-      const Real V_j = mass[k] * inv_rho[k];
-      for (int a = 0; a < D; ++a) vu[a][k] = own || !free_slip_walls ? V_j * (uj[a] - vi[a]) : 0.0;
-    }
+    if (morris)  // a wall's mu_i + mu_i is its 2 mu_i exactly
+      for (std::size_t k = 0; k < n; ++k) mu_sum[k] = mu_i + (moves(phase[k]) ? mu_eff[js[k]] : mu_i);
   }
   // raw pointers, so that the compiler sees the arrays do not overlap and vectorises
   const Real* __restrict F = b.F.data();
@@ -236,6 +274,7 @@ void force_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const ForceP
     detail::common_pair_terms<false>(n, F, rx, ry, ry, out.v[0].data(), out.v[1].data(), out.v[1].data(), m, irho, p,
                                      r2, out.grad[0].data(), out.grad[1].data(), nullptr, out.continuity.data(),
                                      out.mu.data(), out.pressure.data(), in.rho_i, in.inv_rho_i, in.p_i, in.h, in.eta2);
+  if (in.gradient) detail::velocity_gradient<D>(n, js, P, in, out);
   const Real* __restrict mu = out.mu.data();
   const Real rho_i = in.rho_i, inv_rho_i = in.inv_rho_i;
   if (in.delta_h_c0 != 0) detail::diffusion_terms<D>(n, b, in, out);
@@ -293,16 +332,6 @@ void density_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const Forc
     continuity[k] = rho_i * V_j * v_g;
   }
   if (in.delta_h_c0 != 0) detail::diffusion_terms<D>(n, b, in, out);
-}
-
-// grad u_i = sum_j V_j (u_j - u_i) (x) grad_i W_ij over the batch, in its order: bit for bit
-// velocity_gradient's sum (physics/operators.hpp), which passes over the pairs whose
-// u_j - u_i is 0 where this adds their +-0 (a sum that starts at +0 never becomes -0)
-template <int D>
-inline void add_velocity_gradient(Real (&L)[D][D], const ForcePairs<D>& pairs, std::size_t n) {
-  for (std::size_t k = 0; k < n; ++k)
-    for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) L[a][b] += pairs.vu[a][k] * pairs.grad[b][k];
 }
 
 // (1.1) and the density diffusion of pair k added to drho, in the force pass's order

@@ -184,11 +184,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           in.nu = mi.nu;
           force_pairs(P, batch, in, pairs);
           if (in.gradient) {  // the lagged rheology's grad u (3.3) and debris neighbours (3.9)
-            Real L[D][D] = {};
-            add_velocity_gradient(L, pairs, batch.n);
             Mat<D> grad_u;
             for (int a = 0; a < D; ++a)
-              for (int b = 0; b < D; ++b) grad_u(a, b) = L[a][b];
+              for (int b = 0; b < D; ++b) grad_u(a, b) = pairs.grad_u[a][b];
             const Mat<D> S = terms::deviatoric_strain_rate<D>(grad_u);
             P.shear_rate[i] = terms::equivalent_shear_rate<D>(S, grad_u.trace());
             std::uint16_t debris = 0;
@@ -215,7 +213,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             Vec<D> grad, v_visc;
             for (int a = 0; a < D; ++a) {
               grad[a] = pairs.grad[a][k];
-              v_visc[a] = pairs.visc_v[a][k];
+              v_visc[a] = pairs.visc[a][k];
             }
             const Real mu = pairs.mu[k];
             signal = std::max(signal, std::abs(mu));
@@ -269,7 +267,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             const Real* __restrict vv[D];
             for (int a = 0; a < D; ++a) {
               grad[a] = pairs.grad[a].data();
-              vv[a] = pairs.visc_v[a].data();
+              vv[a] = pairs.visc[a];
             }
             Real a_sum[D];
             for (int a = 0; a < D; ++a) a_sum[a] = 0;
