@@ -206,6 +206,7 @@ void Simulation<D>::compute_rheology() {
 template <int D>
 void Simulation<D>::compute_forces() {
   ForceSettings<D> set{&cfg_.numerics, viscoplastic_, eta2_, friction_};
+  set.density_rate = cfg_.numerics.integrator != Integrator::Leapfrog;  // its drho comes after the kick
   if (lagged_rheology_) {
     debris_neighbours_.resize(P_.size());  // written for every active particle, the only ones read
     set.debris_neighbours = &debris_neighbours_;

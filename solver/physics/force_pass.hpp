@@ -65,6 +65,9 @@ struct ForceSettings {
   // velocity gradient on its own pairs, as physics/rheology_pass.hpp does: its equivalent
   // shear rate to P.shear_rate, its debris neighbours here, for rheology_laws_pass
   std::vector<std::uint16_t>* debris_neighbours = nullptr;
+  // false: drho/dt is not summed here (the leapfrog takes it from density_rate_pass, after
+  // its kick, and never reads this pass's); P.drho is then left as it was
+  bool density_rate = true;
 };
 
 namespace detail {
@@ -155,6 +158,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           const Real c_i = mi.eos.c0();
           const Mat<D> tau_i = tensor ? P.tau[i] : Mat<D>::Zero();
           const Real mu_i = morris || tensor ? mu_eff[i] : 0.0;
+          const bool density = set.density_rate;
           const bool diffuses = pass.diffuses(ph_i);
           std::vector<Vec<D>>* bed_force = set.bed_force;
           if (bed_force) (*bed_force)[i].setZero();
@@ -170,6 +174,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           nlist.gather(i, P.x, batch);
           batch.gradient_factors(kernel);
           ForcePairInputs<D> in = pass.of_particle(P, i, mi);
+          if (!density) in.delta_h_c0 = 0;  // no diffusion terms
           in.wall_velocity = wall_velocity;
           in.mu_i = mu_i;
           in.mu_eff = mu_eff.data();
@@ -207,7 +212,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             const Phase ph_j = pairs.phase[k];
             const bool mobile_j = moves(ph_j);
             if (!mobile_i && !mobile_j) return;  // two walls: nothing happens
-            add_density_rate(drho, pairs, k, diffuses);  // (1.1)
+            if (density) add_density_rate(drho, pairs, k, diffuses);  // (1.1)
             if (!mobile_i) return;
 
             Vec<D> grad, v_visc;
@@ -251,7 +256,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             }
           };
           if (!mobile_i) {  // a wall or static bed: (1.1) from the moving neighbours alone
-            for (std::size_t k = 0; k < batch.n; ++k)
+            for (std::size_t k = 0; k < batch.n && density; ++k)
               if (moves(pairs.phase[k])) add_density_rate(drho, pairs, k, diffuses);
           } else if (!friction.on && !tensor && (!artificial || one_sound_speed) && (!laminar || one_viscosity)) {
             // add_pair's arithmetic, in its order, with what it asks of each pair fixed
@@ -272,7 +277,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             Real a_sum[D];
             for (int a = 0; a < D; ++a) a_sum[a] = 0;
             for (std::size_t k = 0; k < n; ++k) {
-              add_density_rate(drho, pairs, k, diffuses);  // (1.1)
+              if (density) add_density_rate(drho, pairs, k, diffuses);  // (1.1)
               signal = std::max(signal, std::abs(mu[k]));
               for (int a = 0; a < D; ++a) a_sum[a] += pres[k] * grad[a][k];
               if constexpr (morris || laminar)
@@ -300,7 +305,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               (*bed_force)[i][D - 1] = friction.normal_force<D>(bed, P.mass[i] * inv_rho_i);
             }
           }
-          P.drho[i] = drho;
+          if (density) P.drho[i] = drho;
           P.acc[i] = mobile_i ? Vec<D>(acc + g) : Vec<D>::Zero();
           P.signal[i] = signal;
         });
