@@ -256,9 +256,10 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             }
           };
           if (!mobile_i) {  // a wall or static bed: (1.1) from the moving neighbours alone
-            for (std::size_t k = 0; k < batch.n && density; ++k)
+            for (std::size_t k = 0; k < (density ? batch.n : 0); ++k)
               if (moves(pairs.phase[k])) add_density_rate(drho, pairs, k, diffuses);
-          } else if (!friction.on && !tensor && (!artificial || one_sound_speed) && (!laminar || one_viscosity)) {
+          } else if (density && !friction.on && !tensor && (!artificial || one_sound_speed) &&
+                     (!laminar || one_viscosity)) {
             // add_pair's arithmetic, in its order, with what it asks of each pair fixed
             // for the whole loop and the arrays in locals: bit for bit add_pair's sums
             // (the sum's share of the 2-D dam break's time 29 % with add_pair, 22-25 %
@@ -277,7 +278,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             Real a_sum[D];
             for (int a = 0; a < D; ++a) a_sum[a] = 0;
             for (std::size_t k = 0; k < n; ++k) {
-              if (density) add_density_rate(drho, pairs, k, diffuses);  // (1.1)
+              add_density_rate(drho, pairs, k, diffuses);  // (1.1)
               signal = std::max(signal, std::abs(mu[k]));
               for (int a = 0; a < D; ++a) a_sum[a] += pres[k] * grad[a][k];
               if constexpr (morris || laminar)
