@@ -66,7 +66,8 @@ struct ForceSettings {
   // shear rate to P.shear_rate, its debris neighbours here, for rheology_laws_pass
   std::vector<std::uint16_t>* debris_neighbours = nullptr;
   // false: drho/dt is not summed here (the leapfrog takes it from density_rate_pass, after
-  // its kick, and never reads this pass's); P.drho is then left as it was
+  // its kick, and never reads this pass's: P.drho is then 0), and a wall or static bed
+  // particle with no velocity gradient to sum has nothing to compute
   bool density_rate = true;
 };
 
@@ -160,9 +161,10 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           const Real mu_i = morris || tensor ? mu_eff[i] : 0.0;
           const bool density = set.density_rate;
           const bool diffuses = pass.diffuses(ph_i);
+          const bool gradient = lagged && ph_i != Phase::Boundary;
           std::vector<Vec<D>>* bed_force = set.bed_force;
           if (bed_force) (*bed_force)[i].setZero();
-          if (pass.idle(P, i)) {
+          if (pass.idle(P, i) || (!density && !mobile_i && !gradient)) {
             P.drho[i] = 0;
             P.acc[i].setZero();
             P.signal[i] = 0;
@@ -178,7 +180,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           in.wall_velocity = wall_velocity;
           in.mu_i = mu_i;
           in.mu_eff = mu_eff.data();
-          in.gradient = lagged && ph_i != Phase::Boundary;
+          in.gradient = gradient;
           in.mobile_i = mobile_i;
           in.free_slip_walls = friction.on;
           if constexpr (artificial)
@@ -256,8 +258,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             }
           };
           if (!mobile_i) {  // a wall or static bed: (1.1) from the moving neighbours alone
-            for (std::size_t k = 0; k < (density ? batch.n : 0); ++k)
-              if (moves(pairs.phase[k])) add_density_rate(drho, pairs, k, diffuses);
+            if (density)
+              for (std::size_t k = 0; k < batch.n; ++k)
+                if (moves(pairs.phase[k])) add_density_rate(drho, pairs, k, diffuses);
           } else if (density && !friction.on && !tensor && (!artificial || one_sound_speed) &&
                      (!laminar || one_viscosity)) {
             // add_pair's arithmetic, in its order, with what it asks of each pair fixed
@@ -306,7 +309,7 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
               (*bed_force)[i][D - 1] = friction.normal_force<D>(bed, P.mass[i] * inv_rho_i);
             }
           }
-          if (density) P.drho[i] = drho;
+          P.drho[i] = drho;
           P.acc[i] = mobile_i ? Vec<D>(acc + g) : Vec<D>::Zero();
           P.signal[i] = signal;
         });
