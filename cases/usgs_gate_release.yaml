@@ -10,8 +10,9 @@
 # grains' segregation to the front (Gray & Kokelaar's beta), Table 1's viscosity. Two
 # fitted parameters, xi and beta, fitted together once at dp 0.025 (with the symplectic
 # scheme, which the case ran until 2026-12-24). The arrivals at dp 0.1, 0.05 and 0.025:
-# 3.72 / 3.70 / 3.74 s at 32 m, 6.72 / 6.68 / 6.84 s at 66 m (docs/validation.md, "Gate
-# release against the gauges"); dp 0.0125 (2026-12-24): 3.74 / 7.04 s.
+# 3.70 / 3.72 / 3.72 s at 32 m, 6.64 / 6.62 / 6.84 s at 66 m (docs/validation.md, "The
+# time step"); with the Courant number 0.2 of before 2026-12-25 3.72 / 3.70 / 3.74 and
+# 6.72 / 6.68 / 6.84 s, and at dp 0.0125 3.74 / 7.04 s ("Gate release against the gauges").
 #
 # Bed-aligned coordinates: x along the bed from the headgate, z normal to it, y across
 # (3-D); gravity tilted by the 31 degree slope. Geometry after George & Iverson's D-Claw
@@ -42,7 +43,10 @@ time:
   end: 20.0
   output_interval: 0.5
 numerics:
-  cfl: 0.2
+  # the time step's Courant number: 0.3 since 2026-12-25 (0.2, the solver's default, before);
+  # at dp 0.05 the arrivals with 0.2 / 0.3 / 0.4 are within 0.9 %, as close as two runs
+  # whose lattices differ by 1e-6 dp (docs/validation.md, "The time step")
+  cfl: 0.3
   # one evaluation a step: the leapfrog (Verlet is unstable in the viscous plug at fine dp)
   # and the rheology from the force pass's own pairs; within 0.5 % of the symplectic
   # scheme's arrivals at dp 0.025, 1.6 times faster (docs/validation.md, docs/model.md)
