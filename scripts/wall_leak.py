@@ -14,23 +14,10 @@ import sys
 import xml.etree.ElementTree as ET
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+
+from flow_profile import read  # positions, velocities and states of a particle file
 
 CHUTE_END = 78.0
-
-
-def read(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    o = r.GetOutput()
-    if o.GetNumberOfPoints() == 0:
-        sys.exit(f"error: {path}: no particles")
-    state = o.GetPointData().GetArray("state")
-    if state is None:
-        sys.exit(f"error: {path}: no 'state' array")
-    return vtk_to_numpy(o.GetPoints().GetData()), vtk_to_numpy(state)
 
 
 def main(run, dp, width):
@@ -41,7 +28,7 @@ def main(run, dp, width):
     files = [(float(d.get("timestep")), os.path.join(run, d.get("file"))) for d in pvd.iter("DataSet")]
     print("    t (s)  reach    debris  z<0  z<-0.3dp  lowest (dp)  beyond the side walls")
     for t, path in files:
-        x, state = read(path)
+        x, _, state = read(path)
         three_d = np.ptp(x[:, 1]) > 0
         debris = state == 1
         for name, lo, hi in (("hopper", -np.inf, 0.0), ("chute", 0.0, CHUTE_END)):
@@ -58,4 +45,10 @@ def main(run, dp, width):
 if __name__ == "__main__":
     if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
-    main(sys.argv[1], float(sys.argv[2]), float(sys.argv[3]) if len(sys.argv) == 4 else 2.0)
+    try:
+        dp, width = float(sys.argv[2]), float(sys.argv[3]) if len(sys.argv) == 4 else 2.0
+    except ValueError as e:
+        sys.exit(f"error: DP and WIDTH are lengths in m: {e}")
+    if dp <= 0 or width <= 0:
+        sys.exit("error: DP and WIDTH must be > 0")
+    main(sys.argv[1], dp, width)
