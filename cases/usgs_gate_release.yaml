@@ -44,7 +44,7 @@ time:
   output_interval: 0.5
 numerics:
   # the time step's Courant number: 0.3 since 2026-12-25 (0.2, the solver's default, before);
-  # at dp 0.05 the arrivals with 0.2 / 0.3 / 0.4 are within 0.9 %, as close as two runs
+  # at dp 0.05 the arrivals with 0.2 / 0.3 / 0.4 are within 0.9 %, about as close as two runs
   # whose lattices differ by 1e-6 dp (docs/validation.md, "The time step")
   cfl: 0.3
   # one evaluation a step: the leapfrog (Verlet is unstable in the viscous plug at fine dp)
