@@ -8,6 +8,7 @@ with the particles counted, not weighted by volume, and the speed along x.
 
     /usr/bin/python3 scripts/flow_profile.py RUN DP T1,T2,...
 """
+import os
 import sys
 import xml.etree.ElementTree as ET
 
@@ -28,9 +29,17 @@ def read(path):
             vtk_to_numpy(pd.GetArray("state")))
 
 
+def particle_files(run):
+    """(time, path) of each particle file a run's particles.pvd lists."""
+    pvd_path = os.path.join(run, "particles.pvd")
+    if not os.path.isfile(pvd_path):
+        sys.exit(f"error: {pvd_path}: no such file (run with output.vtk: true)")
+    pvd = ET.parse(pvd_path).getroot()
+    return [(float(d.get("timestep")), os.path.join(run, d.get("file"))) for d in pvd.iter("DataSet")]
+
+
 def main(run, dp, times):
-    pvd = ET.parse(run + "/particles.pvd").getroot()
-    files = [(float(d.get("timestep")), run + "/" + d.get("file")) for d in pvd.iter("DataSet")]
+    files = particle_files(run)
     for t in times:
         when, path = min(files, key=lambda f: abs(f[0] - t))
         x, v, state = read(path)

@@ -9,23 +9,17 @@ leaks into the 3-D floor").
 
     /usr/bin/python3 scripts/wall_leak.py RUN DP [WIDTH]      (WIDTH: 3-D, default 2 m)
 """
-import os
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from flow_profile import read  # positions, velocities and states of a particle file
+from flow_profile import particle_files, read  # a run's particle files; one file's positions, velocities, states
 
 CHUTE_END = 78.0
 
 
 def main(run, dp, width):
-    pvd_path = os.path.join(run, "particles.pvd")
-    if not os.path.isfile(pvd_path):
-        sys.exit(f"error: {pvd_path}: no such file (run with output.vtk: true)")
-    pvd = ET.parse(pvd_path).getroot()
-    files = [(float(d.get("timestep")), os.path.join(run, d.get("file"))) for d in pvd.iter("DataSet")]
+    files = particle_files(run)
     print("    t (s)  reach    debris  z<0  z<-0.3dp  lowest (dp)  beyond the side walls")
     for t, path in files:
         x, _, state = read(path)
