@@ -5,7 +5,9 @@ floor's surface z = 0 (bed-aligned coordinates, as the flume cases write them), 
 -0.3 dp, and the lowest one in dp; in 3-D also those beyond the side walls' surfaces
 (|y| > width / 2). A particle on the floor rests with its centre half a spacing up, so
 what lies below z = 0 has gone between the wall particles (docs/validation.md, "Debris
-leaks into the 3-D floor").
+leaks into the 3-D floor"). With walls.impermeable (the default) a particle that crossed
+the face is put back on it, to rounding: "below" and "beyond" here mean by more than
+1e-6 dp.
 
     /usr/bin/python3 scripts/wall_leak.py RUN DP [WIDTH]      (WIDTH: 3-D, default 2 m)
 """
@@ -31,8 +33,9 @@ def main(run, dp, width):
             if n == 0:
                 continue
             z = x[k, 2]
-            side = int((np.abs(x[k, 1]) > 0.5 * width).sum()) if three_d else 0
-            print("  %7.2f  %-7s %7d %5d %9d %12.2f  %d" % (t, name, n, (z < 0).sum(), (z < -0.3 * dp).sum(),
+            eps = 1e-6 * dp  # rounding: a particle put back on a face
+            side = int((np.abs(x[k, 1]) > 0.5 * width + eps).sum()) if three_d else 0
+            print("  %7.2f  %-7s %7d %5d %9d %12.2f  %d" % (t, name, n, (z < -eps).sum(), (z < -0.3 * dp).sum(),
                                                            z.min() / dp, side))
 
 

@@ -9,6 +9,7 @@
 #include "physics/operators.hpp"
 #include "physics/rheology_pass.hpp"
 #include "physics/segregation_pass.hpp"
+#include "physics/wall_surface.hpp"
 #include "state/guard.hpp"
 #include "state/output_view.hpp"
 #include "yaml/case_error.hpp"
@@ -55,6 +56,7 @@ Simulation<D>::Simulation(const CaseConfig& cfg, InitialState<D> initial)
   }
   viscous_walls_ = P_.optional.v_wall;  // set with the particles (setup/initial_state.hpp)
   lagged_rheology_ = P_.optional.lagged_rheology;
+  impermeable_ = P_.optional.wall_surface;  // walls.impermeable and some wall knows its face
   for (Real t : P_.release_time) gates_ = gates_ || t < std::numeric_limits<Real>::infinity();
   std::size_t counts[4] = {0, 0, 0, 0};
   for (Phase ph : P_.phase) ++counts[static_cast<int>(ph)];
@@ -85,7 +87,14 @@ void Simulation<D>::step() {
     case Integrator::Leapfrog: advance_leapfrog(); break;
     case Integrator::Verlet: advance_verlet(); break;
   }
-  if (cfg_.phase_change.enabled) change_phase();  // static <-> mobile sediment (3.1)
+  if (impermeable_) {  // what crossed a wall's face goes back on it (physics/wall_surface.hpp)
+    info_.held = wall_faces_.hold(P_, grid_.domain(), cfg_.dp);
+    counters_.held += info_.held;
+  }
+  if (cfg_.phase_change.enabled) {
+    change_phase();  // static <-> mobile sediment (3.1)
+    if (impermeable_ && info_.mobilised > 0) find_wall_faces();  // what now moves may meet a wall
+  }
   const bool removed = remove_escaped();          // particles that left the domain
   update_pressure();                              // Tait (1.4) for the new densities
   if (pore_pressure_) pore_pressure_pass(P_, materials_, grid_.domain(), cfg_.dp, info_.dt, depth_);  // sigma', m
@@ -189,6 +198,14 @@ void Simulation<D>::rebuild_neighbours() {
   for (std::size_t k = 0; k < order_.size() && identity; ++k) identity = order_[k] == k;
   if (!identity) P_.permute(order_, true);
   nlist_.build(grid_, P_.x, [&](std::size_t i) { return P_.phase[i] == Phase::Boundary; });
+  if (impermeable_) find_wall_faces();
+}
+
+// The face particles near each moving particle (physics/wall_surface.hpp): within dp and
+// the lists' skin.
+template <int D>
+void Simulation<D>::find_wall_faces() {
+  wall_faces_.find(P_, nlist_, cfg_.dp + kernel_.support() * cfg_.numerics.neighbour_skin);
 }
 
 template <int D>
@@ -279,8 +296,19 @@ SolverState Simulation<D>::save_state() const {
 
 template <int D>
 void Simulation<D>::restore_state(const SolverState& s) {
+  // a checkpoint older than walls.impermeable holds no wall faces: they are the set-up's,
+  // found by id (the case is the one the checkpoint was written for)
+  std::vector<Vec<D>> faces_by_id;
+  if (impermeable_ && std::none_of(s.arrays.begin(), s.arrays.end(),
+                                   [](const RawArray& a) { return a.name == "wall_surface"; })) {
+    faces_by_id.assign(P_.size(), Vec<D>::Zero());
+    for (std::size_t k = 0; k < P_.size(); ++k) faces_by_id[P_.id[k]] = P_.wall_surface[k];
+  }
   std::vector<Real> surface;
   const std::vector<Vec<D>> built = df::restore_state(s, P_, counters_, bed_, surface);
+  if (!faces_by_id.empty())
+    for (std::size_t k = 0; k < P_.size(); ++k)
+      if (P_.id[k] < faces_by_id.size()) P_.wall_surface[k] = faces_by_id[P_.id[k]];
   erosion_.set_surface(std::move(surface));
   gates_ = false;
   for (Real t : P_.release_time) gates_ = gates_ || t < kInf;
@@ -290,6 +318,7 @@ void Simulation<D>::restore_state(const SolverState& s) {
   for (std::size_t k = 0; k < order_.size(); ++k)
     if (order_[k] != k) throw std::runtime_error("the checkpoint's particles are not in cell order");
   nlist_.build(grid_, built, [&](std::size_t i) { return P_.phase[i] == Phase::Boundary; });
+  if (impermeable_) find_wall_faces();
   update_pressure();
   lag_ready_ = lagged_rheology_;  // the checkpoint's lagged mu_eff and lambda (restore_state refuses one without)
 }

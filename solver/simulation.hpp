@@ -14,6 +14,7 @@
 #include "physics/material.hpp"
 #include "physics/pore_pressure_pass.hpp"
 #include "physics/segregation_pass.hpp"
+#include "physics/wall_surface.hpp"
 #include "run/solver.hpp"
 #include "setup/initial_state.hpp"
 #include "state/checkpoint_state.hpp"
@@ -60,6 +61,7 @@ class Simulation final : public Solver {
   // removed particles or moved one half the skin since the last build, so the lists
   // are valid whenever step() returns.
   void rebuild_neighbours();
+  void find_wall_faces();  // after a build or a phase change (walls.impermeable)
 
   // the stages of step(), in order
   void advance_verlet();
@@ -98,6 +100,8 @@ class Simulation final : public Solver {
   // numerics.rheology_update: lagged: the force pass gathers the velocity gradient and takes
   // the last evaluation's mu_eff; `lag_ready_` once there is a last evaluation (or a restart)
   bool lagged_rheology_ = false;
+  bool impermeable_ = false;  // walls.impermeable: particles that cross a wall's face go back on it
+  WallFaces<D> wall_faces_;   // ... the face particles near each moving particle
   bool lag_ready_ = false;
   std::vector<std::uint16_t> debris_neighbours_;  // scratch: from the force pass to the laws
   std::vector<Real> depth_;     // scratch: the flow depth of each column (pore pressure)

@@ -21,7 +21,8 @@ add_executable(debrisflow_unit_tests
   unit/rheology_test.cpp
   unit/run_estimate_test.cpp
   unit/tait_test.cpp
-  unit/thread_ranges_test.cpp)
+  unit/thread_ranges_test.cpp
+  unit/wall_surface_test.cpp)
 target_include_directories(debrisflow_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(debrisflow_unit_tests PRIVATE debrisflow_core debrisflow_app GTest::gtest_main debrisflow_warnings)
 target_compile_definitions(debrisflow_unit_tests PRIVATE ${DF_TEST_DEFS})
@@ -46,7 +47,8 @@ add_executable(debrisflow_physics_tests
   physics/restart_test.cpp
   physics/slump_test.cpp
   physics/static_bed_test.cpp
-  physics/thread_determinism_test.cpp)
+  physics/thread_determinism_test.cpp
+  physics/wall_surface_test.cpp)
 target_include_directories(debrisflow_physics_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(debrisflow_physics_tests PRIVATE debrisflow_core debrisflow_checkpoint GTest::gtest_main
   debrisflow_warnings)

@@ -130,6 +130,10 @@ struct WallConfig {
   // Voellmy's term too; false: with the sliding material's Coulomb friction alone, the
   // traction of Iverson's (2012) entrainment balance (docs/model.md, "Erosion decided by stress")
   bool bed_turbulence = true;
+  // moving particles that cross a wall's wetted face (of a shape that knows its faces:
+  // flume, channel, wall, tank) are put back on it, their velocity into the wall removed
+  // (physics/wall_surface.hpp; docs/model.md, "Walls"); false: the walls' pressure alone
+  bool impermeable = true;
 };
 
 // Stops a run that is blowing up, before it fills the disk with NaNs.

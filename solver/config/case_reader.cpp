@@ -142,6 +142,7 @@ void read_walls(YamlMap& root, CaseConfig& c) {
   if (!section) return;
   YamlMap& w = *section;
   WallConfig& wc = c.walls;
+  wc.impermeable = w.boolean("impermeable", true);
   wc.slip =
       w.choice<WallSlip>("slip", {{"no_slip", WallSlip::NoSlip}, {"coulomb", WallSlip::Coulomb}}, WallSlip::NoSlip);
   if (wc.slip == WallSlip::Coulomb) {

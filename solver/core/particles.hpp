@@ -30,6 +30,7 @@ struct OptionalFields {
   bool pore = true;          // an evolving pore pressure: sigma_eff, solid_frac, coarse, sorting
   bool bed_reference = true;  // bed sediment: initial_position, displacement (erosion)
   bool lagged_rheology = true;  // numerics.rheology_update: lagged: lagged_mu_eff, lagged_lambda
+  bool wall_surface = true;     // walls.impermeable and a wall shape that knows its faces
 };
 
 template <int D>
@@ -57,6 +58,9 @@ struct Particles {
   // next force pass takes (state: a restart goes on with them)
   std::vector<Real> mu_lag;
   std::vector<Real> lambda_lag;
+  // a wall particle next to its shape's wetted face: the vector to the face, along its
+  // outward normal; zero for every other particle (physics/wall_surface.hpp)
+  std::vector<Vec<D>> wall_surface;
 
   // ---- derived every step -------------------------------------------------------
   std::vector<Real> p;                // pressure, Tait EOS (1.4)
@@ -135,6 +139,7 @@ struct Particles {
       mu_lag.push_back(0);
       lambda_lag.push_back(0);
     }
+    if (optional.wall_surface) wall_surface.push_back(Vec<D>::Zero());
   }
 
   // Room for n particles in the state fields the run keeps (the set-up's, made once).
@@ -186,6 +191,7 @@ struct Particles {
     if (name == "sigma_eff" || name == "solid_frac" || name == "coarse" || name == "sorting") return optional.pore;
     if (name == "initial_position" || name == "displacement") return optional.bed_reference;
     if (name == "lagged_mu_eff" || name == "lagged_lambda") return optional.lagged_rheology;
+    if (name == "wall_surface") return optional.wall_surface;
     return true;
   }
 
@@ -219,6 +225,7 @@ struct Particles {
     f("sorting", self.sorting);
     f("lagged_mu_eff", self.mu_lag);
     f("lagged_lambda", self.lambda_lag);
+    f("wall_surface", self.wall_surface);
   }
 
   template <class T>

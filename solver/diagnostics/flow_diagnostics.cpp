@@ -16,7 +16,7 @@ std::string gauge_name(const char* prefix, Real x) { return std::string(prefix) 
 template <int D>
 DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,
                                  const std::vector<Material>& mats, const Vec<D>& gravity, Real dp,
-                                 std::size_t removed) {
+                                 std::size_t removed, std::uint64_t held) {
   const int min_neighbours = cfg.front_min_neighbours;
   const std::size_t n = P.size();
   const auto flowing = [&](std::size_t i) { return moves(P.phase[i]); };
@@ -53,6 +53,7 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
   add("flowing", static_cast<Real>(n_flowing));
   add("mobile_sediment", static_cast<Real>(n_mobile));
   add("removed", static_cast<Real>(removed));
+  add("held_at_walls", static_cast<Real>(held));
   add("kinetic_energy", kinetic);
   add("max_speed", vmax);
   add("front_x", front == lowest ? std::numeric_limits<Real>::quiet_NaN() : front);
@@ -155,8 +156,8 @@ DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D
 }
 
 template DiagnosticsView flow_diagnostics<2>(const DiagnosticsConfig&, const Particles<2>&, const NeighbourList<2>&,
-                                             const std::vector<Material>&, const Vec<2>&, Real, std::size_t);
+                                             const std::vector<Material>&, const Vec<2>&, Real, std::size_t, std::uint64_t);
 template DiagnosticsView flow_diagnostics<3>(const DiagnosticsConfig&, const Particles<3>&, const NeighbourList<3>&,
-                                             const std::vector<Material>&, const Vec<3>&, Real, std::size_t);
+                                             const std::vector<Material>&, const Vec<3>&, Real, std::size_t, std::uint64_t);
 
 }  // namespace df

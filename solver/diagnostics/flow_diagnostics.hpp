@@ -9,6 +9,7 @@
 #include "physics/material.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,11 +30,12 @@ namespace df {
 // Reaches (diagnostics.reaches): at each section x_r, volume_behind_<x_r>, the volume of
 // flowing material upstream of it (x < x_r; m^2 per metre in 2-D), which says where the
 // mass of a flow is.
-// `removed`: particles that have left the domain so far.
+// `removed`: particles that have left the domain so far; `held`: moving particles put back
+// on a wall's face so far, summed over the steps (walls.impermeable: physics/wall_surface.hpp).
 template <int D>
 DiagnosticsView flow_diagnostics(const DiagnosticsConfig& cfg, const Particles<D>& P, const NeighbourList<D>& nlist,
                                  const std::vector<Material>& materials, const Vec<D>& gravity, Real dp,
-                                 std::size_t removed);
+                                 std::size_t removed, std::uint64_t held);
 
 // Name of a gauge's column: h_32, sigma_2.5
 std::string gauge_name(const char* prefix, Real x);

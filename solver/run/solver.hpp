@@ -22,6 +22,7 @@ struct StepInfo {
   Real nu_max = 0;            // largest effective kinematic viscosity among mobile particles
   std::size_t capped = 0;     // mobile particles whose mu_eff hit mu_max
   std::size_t removed = 0;    // particles that left the domain in this step
+  std::size_t held = 0;       // moving particles put back on a wall's face in this step (walls.impermeable)
   std::size_t mobilised = 0;  // static -> mobile sediment in this step
   std::size_t deposited = 0;  // mobile -> static sediment in this step
 };

@@ -141,6 +141,12 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
     for (const auto& s : region_seeds) gates = gates || s.release < std::numeric_limits<Real>::infinity();
   }
   st.particles.optional.release_time = gates;  // some gate
+  bool faces = false;  // some wall particle knows its face
+  if (cfg.walls.impermeable)
+    for (std::size_t k = 0; k < seeds.size() && !faces; ++k)
+      if (cfg.geometry[k].kind == ParticleKind::Boundary)
+        for (const auto& s : seeds[k]) faces = faces || s.surface[0] != 0 || s.surface[1] != 0 || s.surface[2] != 0;
+  st.particles.optional.wall_surface = faces;
   st.particles.reserve(total);
   std::vector<std::uint16_t> region;
   region.reserve(total);
@@ -158,6 +164,7 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
       st.particles.push_back(to_vec<D>(s.x), vel, rho, mat.eos.rho0() * s.volume,
                              static_cast<std::uint8_t>(prim.material), ph);
       if (gates) st.particles.release_time.back() = s.release;
+      if (faces && ph == Phase::Boundary) st.particles.wall_surface.back() = to_vec<D>(s.surface);
       region.push_back(static_cast<std::uint16_t>(k));
     }
     std::vector<Seed>().swap(seeds[k]);
@@ -212,6 +219,7 @@ OptionalFields optional_fields(const CaseConfig& cfg) {
   f.lagged_rheology = viscoplastic && cfg.numerics.rheology_update == RheologyUpdate::Lagged;
   f.bed_reference = std::any_of(cfg.geometry.begin(), cfg.geometry.end(),
                                 [](const PrimitiveConfig& g) { return g.kind == ParticleKind::Sediment; });
+  f.wall_surface = cfg.walls.impermeable;  // and some wall knows its face (known once the seeds are made)
   // release_time: kept where some particle has a gate's time (known once the seeds are
   // made; an estimate counts it)
   return f;

@@ -73,7 +73,31 @@ std::vector<Seed> TankShape::generate(const ShapeContext& c) const {
         Vec3 l{min[0] + (i + 0.5) * ax[0].s, 0, 0};
         if (dim == 3) l[1] = min[1] + (j + 0.5) * ax[1].s;
         l[up] = min[up] + (k + 0.5) * ax[up].s;
-        out.push_back({c.place(l), volume, 0});
+        Seed seed{c.place(l), volume, 0};
+        // the layer next to the tank's inside (one index a step outside, the others inside):
+        // the vector to its face
+        const int index[3] = {i, j, k};  // along x, y, up (j is 0 in 2-D)
+        const int axis_of[3] = {0, 1, up};
+        int outside = 0, face = -1;
+        for (int a = 0; a < 3; ++a) {
+          if (dim == 2 && a == 1) continue;
+          const int n = ax[axis_of[a]].n;
+          if (index[a] >= 0 && index[a] < n) continue;
+          ++outside;
+          if (index[a] == -1 || index[a] == n) face = a;
+        }
+        const bool beyond = i < -1 || i > ax[0].n || (dim == 3 && (j < -1 || j > ax[1].n));  // the first layer
+        if (open_top && k == ax[up].n - 1 && beyond) {
+          Vec3 to_face{0, 0, 0};  // the top of a wall beyond its first layer, which a surge can overtop
+          to_face[up] = 0.5 * ax[up].s;
+          seed.surface = c.place.direction(to_face);
+        } else if (outside == 1 && face >= 0) {
+          const int la = axis_of[face];
+          Vec3 to_face{0, 0, 0};
+          to_face[la] = index[face] < 0 ? 0.5 * ax[la].s : -0.5 * ax[la].s;
+          seed.surface = c.place.direction(to_face);
+        }
+        out.push_back(seed);
       }
   return out;
 }

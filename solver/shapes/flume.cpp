@@ -53,7 +53,19 @@ std::vector<Seed> FlumeShape::generate(const ShapeContext& c) const {
         Vec3 l{f.x + offset * f.nx, 0, 0};
         l[up] = f.z + offset * f.nz;
         if (dim == 3) l[1] = -0.5 * width + (j + 0.5) * ay.s;
-        out.push_back({c.place(l), volume, 0});
+        Seed seed{c.place(l), volume, 0};
+        // the layer next to the channel (the floor's top, a side wall's inner one) and the
+        // side walls' top, which a surge can overtop
+        Vec3 to_face{0, 0, 0};
+        const bool inner = j == -1 || j == ay.n;
+        if ((k == -1 && !side) || (side && !inner && k == nz - 1 && nz > 0)) {
+          to_face[0] = 0.5 * dp * f.nx;
+          to_face[up] = 0.5 * dp * f.nz;
+        } else if (k >= 0 && inner) {
+          to_face[1] = j < 0 ? 0.5 * ay.s : -0.5 * ay.s;
+        }
+        seed.surface = c.place.direction(to_face);
+        out.push_back(seed);
       }
   }
   return out;

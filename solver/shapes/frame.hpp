@@ -31,6 +31,15 @@ class Placer {
     if (dim_ == 3) g[1] += l[1];
     return g;
   }
+  // a local direction (not a point) in case coordinates: the rotation alone
+  Vec3 direction(const Vec3& l) const {
+    const int up = dim_ - 1;
+    Vec3 g{0, 0, 0};
+    g[0] = l[0] * c_ + l[up] * s_;
+    g[up] = -l[0] * s_ + l[up] * c_;
+    if (dim_ == 3) g[1] = l[1];
+    return g;
+  }
 
  private:
   Frame f_;

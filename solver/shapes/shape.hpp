@@ -22,6 +22,10 @@ struct Seed {
   Real volume;  // the lattice cell this particle stands for (its mass is rho_0 volume)
   Real depth;   // distance below the region's top, along the frame's up axis
   Real release = std::numeric_limits<Real>::infinity();  // a gate particle leaves at this time
+  // a wall particle of the layer next to the wall's wetted face: the vector from it to that
+  // face, along the face's outward normal (zero for every other particle); what keeps
+  // moving particles out of the wall (physics/wall_surface.hpp)
+  Vec3 surface{0, 0, 0};
 };
 
 struct ShapeContext {

@@ -35,6 +35,11 @@ std::vector<Seed> WallShape::generate(const ShapeContext& c) const {
         l[up] = from[1] + s_along * dz + s_out * nz;
         if (dim == 3) l[1] = width_min + (j + 0.5) * ay.s;
         Seed seed{c.place(l), along.s * dp * (dim == 3 ? ay.s : 1.0), 0};
+        if (k == 0) {  // the wetted face is the segment itself, on the side away from the layers
+          Vec3 to_face{-0.5 * dp * nx, 0, 0};
+          to_face[up] = -0.5 * dp * nz;
+          seed.surface = c.place.direction(to_face);
+        }
         if (gate) {
           const bool centre = gate->opening == GateOpening::CentreOut && dim == 3;
           const Real u = centre ? std::abs(l[1] - yc) / half : s_along / length;

@@ -63,6 +63,7 @@ SolverState save_state(const Particles<D>& P, const StepCounters& c, const Neigh
   s.arrays.push_back(raw("neighbours_built_at", nlist.built_at()));
   if (bed.cells() > 0) s.arrays.push_back(raw("bed_initial", bed.initial_state()));
   if (!bed_surface.empty()) s.arrays.push_back(raw("bed_surface", bed_surface));
+  s.arrays.push_back(raw("held_at_walls", std::vector<std::uint64_t>{c.held}));
   return s;
 }
 
@@ -75,8 +76,12 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
   P.visit_state([&](const char* name, auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
     if (const RawArray* a = find_array(s, name)) return unraw(*a, field);
-    if constexpr (std::is_arithmetic_v<T>)
+    if constexpr (std::is_arithmetic_v<T>) {
       if (optional_array(name)) return field.assign(P.x.size(), T{0});  // an older checkpoint (x came first)
+    } else if constexpr (std::is_same_v<T, Vec<D>>) {
+      if (std::string(name) == "wall_surface")
+        return field.assign(P.x.size(), T::Zero());  // older than walls.impermeable: the caller takes the set-up's
+    }
     throw std::runtime_error("the checkpoint has no array " + std::string(name));
   });
   P.drop_unused_state();  // an older checkpoint holds every field
@@ -97,6 +102,12 @@ std::vector<Vec<D>> restore_state(const SolverState& s, Particles<D>& P, StepCou
   c.verlet_counter = static_cast<int>(s.verlet_counter);
   c.removed = s.removed;
   c.released = s.released;
+  c.held = 0;  // absent from a checkpoint older than walls.impermeable
+  if (const RawArray* a = find_array(s, "held_at_walls")) {
+    std::vector<std::uint64_t> held;
+    unraw(*a, held);
+    if (held.size() == 1) c.held = held[0];
+  }
   if (bed.cells() > 0) {
     std::vector<Real> initial;
     unraw(required_array(s, "bed_initial"), initial);

@@ -20,6 +20,7 @@ struct StepCounters {
   int verlet_counter = 0;
   std::size_t removed = 0;   // particles that left the domain
   std::size_t released = 0;  // gate particles removed
+  std::uint64_t held = 0;    // moving particles put back on a wall's face (walls.impermeable), summed over steps
 };
 
 // `bed_surface`: the rate criterion's eroded surface per bed cell (empty without it).

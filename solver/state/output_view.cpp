@@ -15,7 +15,7 @@ StateView output_view(const OutputSources<D>& in) {
   const Particles<D>& P = in.particles;
   StateView s;
   s.diagnostics = flow_diagnostics<D>(in.diagnostics, P, in.neighbours, in.materials, in.gravity, in.dp,
-                                           in.counters.removed);
+                                           in.counters.removed, in.counters.held);
   if (in.bed.cells() > 0) {
     BedFields current = in.bed.current(P);
     const bool by_rate = in.bed_surface != nullptr;

@@ -103,7 +103,7 @@ TEST(FlowGauges, EffectiveStressIsTakenAtTheBedAlongTheColumnsProfile) {
   // the reaches: a section between lattice columns has H x upstream of it (m^2 per metre)
   cfg.reaches = {-1.0, 0.5, 2.02, 10.0};
   {
-    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -g), dp, 0);
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -g), dp, 0, 0);
     const double expect[] = {0.0, H * 0.5, H * 2.0, H * 4.0};  // 2.02 m: 40 columns of 0.05
     for (std::size_t k = 0; k < cfg.reaches.size(); ++k) {
       const std::string name = gauge_name("volume_behind", cfg.reaches[k]);
@@ -113,7 +113,7 @@ TEST(FlowGauges, EffectiveStressIsTakenAtTheBedAlongTheColumnsProfile) {
   for (const Profile& f : {Profile{"drained", 0.0, 0.47}, Profile{"self-regulated", 300.0, 0.0},
                            Profile{"mixed", 300.0, 0.2}}) {
     for (std::size_t i = 0; i < P.size(); ++i) P.sigma_eff[i] = f.a + f.b * weight_above(i);
-    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -g), dp, 0);
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -g), dp, 0, 0);
     const double expect = sigma - (f.a + f.b * sigma);
     std::printf("%s: sigma %.2f Pa (rho g H %.2f), pbed %.2f Pa (expected %.2f)\n", f.name, column(d, "sigma_2"),
                 sigma, column(d, "pbed_2"), expect);
@@ -147,7 +147,7 @@ TEST(FlowGauges, FrontByThicknessIgnoresAThinTip) {
   DiagnosticsConfig cfg;
   cfg.gauge_width = 1.0;
   {
-    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -9.81), dp, 0);
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -9.81), dp, 0, 0);
     for (const std::string& name : d.names) EXPECT_NE(name, "front_h_x") << "written with front_depth 0";
   }
   struct Expect {
@@ -155,7 +155,7 @@ TEST(FlowGauges, FrontByThicknessIgnoresAThinTip) {
   };
   for (const Expect e : {Expect{0.01, 2.8}, Expect{0.05, 2.3}, Expect{0.3, std::nan("")}}) {
     cfg.front_depth = e.depth;
-    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -9.81), dp, 0);
+    const DiagnosticsView d = flow_diagnostics<2>(cfg, P, nlist, mats, Vec<2>(0.0, -9.81), dp, 0, 0);
     std::printf("front_depth %.2f m: front_h_x %.4f m (expected %.4f), front_x %.4f m\n", e.depth,
                 column(d, "front_h_x"), e.front_h, column(d, "front_x"));
     if (std::isnan(e.front_h))
