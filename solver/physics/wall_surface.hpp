@@ -110,7 +110,7 @@ class WallFaces {
     const bool track = !P.disp.empty();  // the bed's displacements (OptionalFields::bed_reference)
     return reduce_sum<std::size_t>(P.size(), 0, [&](std::size_t i) -> std::size_t {
       const std::uint32_t begin = first_[i], end = first_[i + 1];
-      if (begin == end) return 0;
+      if (begin == end || !moves(P.phase[i])) return 0;  // (a particle deposited since the search)
       bool moved = false;
       for (int sweep = 0; sweep < 2; ++sweep) {  // the second: a concave corner's other face
         Real best = std::numeric_limits<Real>::infinity(), depth = 0;

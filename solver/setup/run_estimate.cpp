@@ -26,6 +26,7 @@ template <int D>
 struct FieldBytes {
   double state = 0, derived = 0;
   bool tau = false;  // the stress tensor is kept
+  bool faces = false;  // walls.impermeable: the wall faces' vectors, and each particle's first candidate
   explicit FieldBytes(const CaseConfig& cfg) {
     Particles<D> p;
     p.optional = optional_fields(cfg);
@@ -36,6 +37,7 @@ struct FieldBytes {
       if (p.keeps_derived(name)) derived += element_bytes(f);
     });
     tau = p.optional.tau;
+    faces = p.optional.wall_surface;
   }
 };
 
@@ -74,8 +76,10 @@ RunEstimate estimate(const CaseConfig& cfg, bool vtk_output) {
   constexpr double vec = sizeof(Vec<D>), real = sizeof(Real);
   // Particles::permute's transient: one array of the largest element type sorted
   const double sort_scratch = fb.tau ? sizeof(Mat<D>) : vec;
-  // the simulation's order_ (sort) and keep_ (removal, phase change) scratch
-  const double sim_scratch = sizeof(std::uint32_t) + sizeof(std::uint8_t);
+  // the simulation's order_ (sort) and keep_ (removal, phase change) scratch; with
+  // walls.impermeable the offset of each particle's wall faces (the faces themselves, a
+  // few for each moving particle next to a wall, are left out)
+  const double sim_scratch = sizeof(std::uint32_t) + sizeof(std::uint8_t) + (fb.faces ? sizeof(std::uint32_t) : 0);
   e.fields = n * (fb.state + fb.derived + sort_scratch + sim_scratch);
   // lists: the index and the offsets, the positions at the build; the cell grid's key and
   // cursor per particle. With neighbour_search: cells, no lists: a mask of one bit per

@@ -64,7 +64,7 @@ add_test(NAME cli.refusal_offers_the_cell_walk
 # over the limit with the masks too, under it with the plain walk
 add_test(NAME cli.refusal_offers_the_plain_walk
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/bench/cases/dam_break_3d_bench.yaml
-          "-DARGS=--set;dp=0.005;--max-memory;450M" "-DEXPECT=more than --max-memory 450 MiB; use a larger dp, numerics.neighbour_search: walk \\(about [0-9]+ MiB\\) or raise"
+          "-DARGS=--set;dp=0.005;--max-memory;520M" "-DEXPECT=more than --max-memory 520 MiB; use a larger dp, numerics.neighbour_search: walk \\(about [0-9]+ MiB\\) or raise"
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/walk_hint -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
 add_test(NAME cli.restart_checks_memory
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:debrisflow> -DCASE=${PROJECT_SOURCE_DIR}/cases/dam_break_2d.yaml
