@@ -98,7 +98,8 @@ void Simulation<D>::step() {
   const bool removed = remove_escaped();          // particles that left the domain
   update_pressure();                              // Tait (1.4) for the new densities
   if (pore_pressure_) pore_pressure_pass(P_, materials_, grid_.domain(), cfg_.dp, info_.dt, depth_);  // sigma', m
-  if (removed || nlist_.stale(P_.x)) rebuild_neighbours();  // Verlet lists, cell sort
+  if (removed || nlist_.stale(P_.x, [&](std::size_t i) { return !moves(P_.phase[i]); }))
+    rebuild_neighbours();  // Verlet lists, cell sort
   if (segregation_) segregation_pass(P_, materials_, grid_.domain(), info_.dt, segregation_scratch_);  // chi
   counters_.time += info_.dt;
   ++counters_.steps;

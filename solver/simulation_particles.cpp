@@ -15,7 +15,7 @@ namespace df {
 // mobile one at rest and no longer yielded becomes static again.
 template <int D>
 void Simulation<D>::change_phase() {
-  if (!viscoplastic_) return;
+  if (!viscoplastic_ || !P_.optional.bed_reference) return;  // (no sediment: nothing to change)
   const PhaseChange rule(cfg_.phase_change);
   const Real dt = info_.dt;
   std::vector<std::uint8_t>& changed = phase_changed_;  // 1 mobilised, 2 deposited
@@ -70,12 +70,13 @@ bool Simulation<D>::remove_escaped() {
   const Domain<D>& dom = grid_.domain();
   const std::size_t n = P_.size();
   keep_.resize(n);
-  const std::size_t out = reduce_sum<std::size_t>(n, 0, [&](std::size_t i) {
-    keep_[i] = dom.contains(P_.x[i]) ? 1 : 0;
-    return std::size_t{keep_[i] ? 0u : 1u};
-  });
+  // walls and a static bed never move, so they never leave
+  const auto leaves = [&](std::size_t i) { return moves(P_.phase[i]) && !dom.contains(P_.x[i]); };
+  const std::size_t out =
+      reduce_sum<std::size_t>(n, 0, [&](std::size_t i) { return leaves(i) ? std::size_t{1} : std::size_t{0}; });
   info_.removed = out;
   if (out == 0) return false;
+  for_each_particle(n, [&](std::size_t i) { keep_[i] = leaves(i) ? 0 : 1; });
   P_.compact(keep_);
   counters_.removed += out;
   return true;
