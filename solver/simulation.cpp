@@ -206,7 +206,7 @@ void Simulation<D>::rebuild_neighbours() {
 // the lists' skin.
 template <int D>
 void Simulation<D>::find_wall_faces() {
-  wall_faces_.find(P_, nlist_, cfg_.dp + kernel_.support() * cfg_.numerics.neighbour_skin);
+  wall_faces_.find(P_, nlist_, grid_.domain(), cfg_.dp + kernel_.support() * cfg_.numerics.neighbour_skin);
 }
 
 template <int D>

@@ -80,15 +80,21 @@ class WallFaces {
   // of it, in the neighbour order. A particle inside a face cell is within 0.96 dp of its
   // particle (|w| <= 0.625 dp, 0.51 dp across), and no particle moves more than half the
   // lists' skin between builds, so reach = dp + skin finds every cell it can enter.
+  // (The listed neighbours are looked at by their state first, and only the face
+  // particles' distances computed: most of a moving particle's neighbours are not walls.)
   template <class Neighbours>
-  void find(const Particles<D>& P, const Neighbours& nlist, Real reach) {
+  void find(const Particles<D>& P, const Neighbours& nlist, const Domain<D>& dom, Real reach) {
     const std::size_t n = P.size();
     const Real reach2 = reach * reach;
     first_.assign(n + 1, 0);
     const auto near = [&](std::size_t i, auto&& take) {
       if (!moves(P.phase[i])) return;
-      nlist.for_each_neighbour(i, P.x, [&](std::size_t j, const Vec<D>&, Real r2) {
-        if (r2 < reach2 && P.phase[j] == Phase::Boundary && P.wall_surface[j].squaredNorm() > 0) take(j);
+      const Vec<D> xi = P.x[i];
+      nlist.any_listed(i, [&](std::size_t j) {
+        if (P.phase[j] == Phase::Boundary && P.wall_surface[j].squaredNorm() > 0 &&
+            dom.min_image(xi, P.x[j]).squaredNorm() < reach2)
+          take(j);
+        return false;  // on to the next: every listed one is looked at
       });
     };
     for_each_particle(n, [&](std::size_t i) {
