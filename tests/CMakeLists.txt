@@ -11,6 +11,7 @@ add_executable(debrisflow_unit_tests
   unit/case_reader_test.cpp
   unit/cell_grid_test.cpp
   unit/cli_parse_test.cpp
+  unit/diagnostics_csv_test.cpp
   unit/geometry_test.cpp
   unit/kernel_test.cpp
   unit/laws_test.cpp

@@ -24,6 +24,17 @@ std::vector<std::string> rows_until(const std::filesystem::path& file, double t)
   return keep;
 }
 
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back() += c;
+  }
+  return out;
+}
+
 }  // namespace
 
 DiagnosticsCsv::DiagnosticsCsv(std::filesystem::path file, std::optional<double> resume_time) : path_(std::move(file)) {
@@ -32,15 +43,38 @@ DiagnosticsCsv::DiagnosticsCsv(std::filesystem::path file, std::optional<double>
   out_.open(path_);
   if (!out_) throw std::runtime_error("cannot write " + path_.string());
   for (const auto& line : kept) out_ << line << '\n';
+  out_.flush();
   header_ = !kept.empty();
+  kept_ = std::move(kept);
   out_ << std::setprecision(10);
 }
 
 void DiagnosticsCsv::write(const StateView& s) {
+  std::string header = "time,step,dt";
+  if (!header_ || !kept_.empty())
+    for (const auto& n : s.diagnostics.names) header += ',' + n;
+  if (!kept_.empty() && kept_.front() != header) {  // other columns than the file's: rewrite its rows
+    const std::vector<std::string> old = split(kept_.front()), now = split(header);
+    out_.close();
+    out_.open(path_, std::ios::trunc);
+    out_ << header << '\n';
+    for (std::size_t r = 1; r < kept_.size(); ++r) {
+      const std::vector<std::string> cells = split(kept_[r]);
+      for (std::size_t c = 0; c < now.size(); ++c) {
+        if (c) out_ << ',';
+        for (std::size_t k = 0; k < old.size() && k < cells.size(); ++k)
+          if (old[k] == now[c]) {
+            out_ << cells[k];
+            break;
+          }
+      }
+      out_ << '\n';
+    }
+    out_ << std::setprecision(10);
+  }
+  kept_.clear();
   if (!header_) {
-    out_ << "time,step,dt";
-    for (const auto& n : s.diagnostics.names) out_ << ',' << n;
-    out_ << '\n';
+    out_ << header << '\n';
     header_ = true;
   }
   out_ << s.time << ',' << s.step << ',' << s.dt;

@@ -7,12 +7,16 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace df::csv {
 
 class DiagnosticsCsv final : public OutputSink {
  public:
-  // With `resume_time` (a restart), the rows up to that time are kept and continued.
+  // With `resume_time` (a restart), the rows up to that time are kept and continued; if
+  // the run's columns differ from the file's (a restart by a binary with other
+  // diagnostics), the kept rows are rewritten under the run's header, by column name,
+  // empty where the file had no such column.
   explicit DiagnosticsCsv(std::filesystem::path file, std::optional<double> resume_time = std::nullopt);
   std::string name() const override { return "diagnostics"; }
   void write(const StateView& state) override;
@@ -21,6 +25,7 @@ class DiagnosticsCsv final : public OutputSink {
   std::filesystem::path path_;
   std::ofstream out_;
   bool header_ = false;
+  std::vector<std::string> kept_;  // a restart's kept header and rows, until the first write
 };
 
 }  // namespace df::csv
