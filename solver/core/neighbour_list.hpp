@@ -62,19 +62,11 @@ class NeighbourList {
   template <class Wall>
   void build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall);
 
-  // True once some particle has moved 0.4 skin or more since the last build (half the
-  // skin, less a margin for the motion within one step).
+  // True once some particle has moved 0.4 skin since the last build (half the skin, less
+  // a margin for a step's motion); `fixed(i)`: never moves (a wall), not looked at.
   bool stale(const std::vector<Vec<D>>& x) const;
-  // The same, not looking at the particles fixed(i) says never move (the walls: most of a
-  // flume's particles).
   template <class Fixed>
-  bool stale(const std::vector<Vec<D>>& x, Fixed&& fixed) const {
-    if (x.size() != x_ref_.size()) return true;
-    const Real moved2 = reduce_max<Real>(x.size(), 0.0, [&](std::size_t i) {
-      return fixed(i) ? 0.0 : domain_.min_image(x[i], x_ref_[i]).squaredNorm();
-    });
-    return moved2 >= kStale2 * skin_ * skin_;
-  }
+  bool stale(const std::vector<Vec<D>>& x, Fixed&& fixed) const;
 
   const std::vector<Vec<D>>& built_at() const { return x_ref_; }
 
@@ -337,7 +329,7 @@ class NeighbourList {
   Domain<D> domain_;
   Real support2_;
   Real skin_;
-  static constexpr Real kStale2 = 0.16;  // stale at 0.4 skin: its square, over skin^2
+  static constexpr Real kStale2 = 0.16;  // stale at 0.4 skin: (0.4 skin)^2 / skin^2
   bool periodic_;
   NeighbourSearch search_;
   static constexpr std::uint8_t kWalks = 1, kWall = 2;  // kind_'s bits

@@ -132,4 +132,14 @@ bool NeighbourList<D>::stale(const std::vector<Vec<D>>& x) const {
   return moved2 >= limit2;
 }
 
+template <int D>
+template <class Fixed>
+bool NeighbourList<D>::stale(const std::vector<Vec<D>>& x, Fixed&& fixed) const {
+  if (x.size() != x_ref_.size()) return true;
+  const Real moved2 = reduce_max<Real>(x.size(), 0.0, [&](std::size_t i) {
+    return fixed(i) ? 0.0 : domain_.min_image(x[i], x_ref_[i]).squaredNorm();
+  });
+  return moved2 >= kStale2 * skin_ * skin_;
+}
+
 }  // namespace df
