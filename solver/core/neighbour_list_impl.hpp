@@ -123,15 +123,11 @@ void NeighbourList<D>::split(Busy&& busy) {
 
 template <int D>
 bool NeighbourList<D>::stale(const std::vector<Vec<D>>& x) const {
-  if (x.size() != x_ref_.size()) return true;
-  // half the skin, less a margin for the motion within the next step (the symplectic
-  // corrector sees positions half a step on): 0.4 skin
-  const Real limit2 = kStale2 * skin_ * skin_;
-  const Real moved2 =
-      reduce_max<Real>(x.size(), 0.0, [&](std::size_t i) { return domain_.min_image(x[i], x_ref_[i]).squaredNorm(); });
-  return moved2 >= limit2;
+  return stale(x, [](std::size_t) { return false; });
 }
 
+// half the skin, less a margin for the motion within the next step (the symplectic
+// corrector sees positions half a step on): 0.4 skin
 template <int D>
 template <class Fixed>
 bool NeighbourList<D>::stale(const std::vector<Vec<D>>& x, Fixed&& fixed) const {

@@ -145,7 +145,7 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
   if (cfg.walls.impermeable)
     for (std::size_t k = 0; k < seeds.size() && !faces; ++k)
       if (cfg.geometry[k].kind == ParticleKind::Boundary)
-        for (const auto& s : seeds[k]) faces = faces || s.surface[0] != 0 || s.surface[1] != 0 || s.surface[2] != 0;
+        for (const auto& s : seeds[k]) faces = faces || s.has_surface();
   st.particles.optional.wall_surface = faces;
   st.particles.reserve(total);
   std::vector<std::uint16_t> region;

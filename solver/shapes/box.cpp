@@ -87,15 +87,11 @@ std::vector<Seed> TankShape::generate(const ShapeContext& c) const {
           if (index[a] == -1 || index[a] == n) face = a;
         }
         const bool beyond = i < -1 || i > ax[0].n || (dim == 3 && (j < -1 || j > ax[1].n));  // the first layer
-        if (open_top && k == ax[up].n - 1 && beyond) {
-          Vec3 to_face{0, 0, 0};  // the top of a wall beyond its first layer, which a surge can overtop
-          to_face[up] = 0.5 * ax[up].s;
-          seed.surface = c.place.direction(to_face);
+        if (open_top && k == ax[up].n - 1 && beyond) {  // a wall's top beyond its first layer, overtopped by a surge
+          seed.surface = c.face_along(up, 0.5 * ax[up].s);
         } else if (outside == 1 && face >= 0) {
           const int la = axis_of[face];
-          Vec3 to_face{0, 0, 0};
-          to_face[la] = index[face] < 0 ? 0.5 * ax[la].s : -0.5 * ax[la].s;
-          seed.surface = c.place.direction(to_face);
+          seed.surface = c.face_along(la, index[face] < 0 ? 0.5 * ax[la].s : -0.5 * ax[la].s);
         }
         out.push_back(seed);
       }

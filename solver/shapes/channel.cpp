@@ -32,16 +32,12 @@ std::vector<Seed> ChannelShape::generate(const ShapeContext& c) const {
         // the layer next to the channel (one outside index, one step out): the vector to its face
         const int outside = int(floor) + int(side) + int(end);
         const bool beyond = i < -1 || i > ax.n || (dim == 3 && (j < -1 || j > ay.n));  // the first layer
-        if (k == nz - 1 && nz > 0 && beyond) {
-          Vec3 to_face{0, 0, 0};  // the top of a side or end wall, which a surge can overtop
-          to_face[up] = 0.5 * dp;
-          seed.surface = c.place.direction(to_face);
+        if (k == nz - 1 && nz > 0 && beyond) {  // the top of a side or end wall, which a surge can overtop
+          seed.surface = c.face_along(up, 0.5 * dp);
         } else if (outside == 1) {
-          Vec3 to_face{0, 0, 0};
-          if (k == -1) to_face[up] = 0.5 * dp;
-          if (end && (i == -1 || i == ax.n)) to_face[0] = i < 0 ? 0.5 * ax.s : -0.5 * ax.s;
-          if (side && (j == -1 || j == ay.n)) to_face[1] = j < 0 ? 0.5 * ay.s : -0.5 * ay.s;
-          seed.surface = c.place.direction(to_face);
+          if (k == -1) seed.surface = c.face_along(up, 0.5 * dp);
+          if (end && (i == -1 || i == ax.n)) seed.surface = c.face_along(0, i < 0 ? 0.5 * ax.s : -0.5 * ax.s);
+          if (side && (j == -1 || j == ay.n)) seed.surface = c.face_along(1, j < 0 ? 0.5 * ay.s : -0.5 * ay.s);
         }
         out.push_back(seed);
       }

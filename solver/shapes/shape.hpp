@@ -26,6 +26,7 @@ struct Seed {
   // face, along the face's outward normal (zero for every other particle); what keeps
   // moving particles out of the wall (physics/wall_surface.hpp)
   Vec3 surface{0, 0, 0};
+  bool has_surface() const { return surface[0] != 0 || surface[1] != 0 || surface[2] != 0; }
 };
 
 struct ShapeContext {
@@ -33,6 +34,12 @@ struct ShapeContext {
   int dimension = 2;
   Real dp = 0;
   std::string where;  // "case.yaml:40: geometry[2]", for messages
+  // a Seed::surface along the local axis `axis`, `length` long (signed), in case coordinates
+  Vec3 face_along(int axis, Real length) const {
+    Vec3 l{0, 0, 0};
+    l[static_cast<std::size_t>(axis)] = length;
+    return place.direction(l);
+  }
 };
 
 class Shape {

@@ -17,7 +17,6 @@ namespace {
 
 using test::entry;
 
-bool has_face(const Seed& s) { return s.surface[0] != 0 || s.surface[1] != 0 || s.surface[2] != 0; }
 double length(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 TEST(WallFaces, TankFacesLieOnItsInsideBoundaryAndItsWallsTop) {
@@ -27,7 +26,7 @@ TEST(WallFaces, TankFacesLieOnItsInsideBoundaryAndItsWallsTop) {
   const auto seeds = generate(entry(t), 3, 0.1);
   int faces = 0, tops = 0;
   for (const auto& s : seeds) {
-    if (!has_face(s)) continue;
+    if (!s.has_surface()) continue;
     EXPECT_NEAR(length(s.surface), 0.05, 1e-12);
     if (s.surface[2] > 0 && s.x[2] > 0) {  // the walls' top beyond their first layer: up, at z = 0.2
       ++tops;
@@ -66,7 +65,7 @@ TEST(WallFaces, FlumeFloorFacesFollowItsFrameAndItsArc) {
   const auto seeds = generate(p, 2, 0.1);
   int faces = 0;
   for (const auto& s : seeds) {
-    if (!has_face(s)) continue;
+    if (!s.has_surface()) continue;
     ++faces;
     EXPECT_NEAR(length(s.surface), 0.05, 1e-12);
   }
@@ -75,7 +74,7 @@ TEST(WallFaces, FlumeFloorFacesFollowItsFrameAndItsArc) {
   // the first column: on the straight part, whose outward normal is the frame's up
   const Seed* first_face = nullptr;
   for (const auto& s : seeds)
-    if (!first_face && has_face(s)) first_face = &s;
+    if (!first_face && s.has_surface()) first_face = &s;
   ASSERT_NE(first_face, nullptr);
   const Seed& first = *first_face;
   EXPECT_NEAR(first.surface[0], 0.05 * std::sin(M_PI / 6), 1e-12);
@@ -83,7 +82,7 @@ TEST(WallFaces, FlumeFloorFacesFollowItsFrameAndItsArc) {
   // past the arc the floor is level: its face points straight up
   const Seed* last = nullptr;
   for (const auto& s : seeds)
-    if (has_face(s)) last = &s;
+    if (s.has_surface()) last = &s;
   ASSERT_NE(last, nullptr);
   EXPECT_NEAR(last->surface[0], 0.0, 1e-12);
   EXPECT_NEAR(last->surface[1], 0.05, 1e-12);
@@ -98,7 +97,7 @@ TEST(WallFaces, WallFaceIsTheSegmentOnTheSideAwayFromItsLayers) {
   const auto seeds = generate(entry(w), 2, 0.1);
   int faces = 0;
   for (const auto& s : seeds) {
-    if (!has_face(s)) continue;
+    if (!s.has_surface()) continue;
     ++faces;
     EXPECT_NEAR(s.x[0], -0.05, 1e-12);                // the first layer
     EXPECT_NEAR(s.x[0] + s.surface[0], 0.0, 1e-12);  // its face: the segment
