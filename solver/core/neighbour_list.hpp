@@ -277,10 +277,12 @@ class NeighbourList {
   }
 
   // fn(j, q) for each j that i's list holds at the build (within the reach, not i, for a
-  // wall not a wall), q its place in i's walk: the lists' entries, the cells' mask bits
+  // wall not a wall), q its place in i's walk: the lists' entries, the cells' mask bits;
+  // others[k] counts the non-walls among the first k particles, nonwall lists them
   template <class Wall, class Fn>
   void for_each_listed_at_build(std::size_t i, const std::vector<Vec<D>>& x, Wall& wall,
-                                const std::vector<std::uint32_t>& others, Fn&& fn) const;
+                                const std::vector<std::uint32_t>& others, const std::vector<std::uint32_t>& nonwall,
+                                Fn&& fn) const;
 
   // the grid's ranges of i's walk at the build (core/cell_walk.hpp)
   template <class Fn>

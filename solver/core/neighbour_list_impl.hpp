@@ -21,8 +21,13 @@ template <class Wall>
 void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall) {
   const std::size_t n = x.size();
   std::vector<std::uint32_t> others(n + 1);  // others[k]: non-wall particles among the first k
+  std::vector<std::uint32_t> nonwall;         // the non-wall particles, by index
   others[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) others[i + 1] = others[i] + (wall(i) ? 0u : 1u);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool w = wall(i);
+    others[i + 1] = others[i] + (w ? 0u : 1u);
+    if (!w) nonwall.push_back(static_cast<std::uint32_t>(i));
+  }
   const auto only_walls_around = [&](std::size_t i) {
     std::uint32_t count = 0;
     grid.for_each_neighbour_range(grid.cell_of(x[i]),
@@ -62,7 +67,7 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     for_each_particle(n, [&](std::size_t i) {
       if (mask_begin_[i + 1] == mask_begin_[i]) return;
       std::uint64_t* mask = masks_.data() + mask_begin_[i];
-      for_each_listed_at_build(i, x, wall, others,
+      for_each_listed_at_build(i, x, wall, others, nonwall,
                                [&](std::uint32_t, std::uint32_t q) { mask[q >> 6] |= std::uint64_t{1} << (q & 63u); });
     });
     return;
@@ -76,7 +81,7 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     list.clear();
     const std::size_t end = std::min(n, (b + 1) * block);
     for (std::size_t i = b * block; i < end; ++i) {
-      for_each_listed_at_build(i, x, wall, others, [&](std::uint32_t j, std::uint32_t) { list.push_back(j); });
+      for_each_listed_at_build(i, x, wall, others, nonwall, [&](std::uint32_t j, std::uint32_t) { list.push_back(j); });
       offset_[i] = static_cast<std::uint32_t>(list.size());  // 2^10 lists: far below 2^32
     }
     // a block that outgrew its array doubled it: give back what is more than 1/8 spare
@@ -86,19 +91,26 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
 
 // The grid's walk around i at the build less the cells out of reach (core/cell_walk.hpp;
 // CellGrid::for_each_neighbour's test on what is left): the same entries in the same
-// order as a visit of all the cells. A wall passes over the ranges of walls only, so a
-// wall among walls tests nothing (most of a long flume's floor).
+// order as a visit of all the cells. A wall lists no wall, so it tests only the non-walls
+// of each range, by index (the same entries, in the same order): a wall among walls tests
+// nothing (most of a long flume's floor), and one under the flow not its neighbour walls.
 template <int D>
 template <class Wall, class Fn>
 void NeighbourList<D>::for_each_listed_at_build(std::size_t i, const std::vector<Vec<D>>& x, Wall& wall,
-                                                const std::vector<std::uint32_t>& others, Fn&& fn) const {
+                                                const std::vector<std::uint32_t>& others,
+                                                const std::vector<std::uint32_t>& nonwall, Fn&& fn) const {
   const bool wall_i = wall(i);
   std::uint32_t q = 0;  // place in the walk of the range's first particle
   walk_of(i, [&](std::uint32_t first, std::uint32_t last, const Vec<D>& shift) {
-    if (!wall_i || others[last] != others[first]) {  // a wall lists no wall
-      const Vec<D> xi = x[i] + shift;
+    const Vec<D> xi = x[i] + shift;
+    if (wall_i) {
+      for (std::uint32_t k = others[first]; k < others[last]; ++k) {
+        const std::uint32_t j = nonwall[k];
+        if ((xi - x[j]).squaredNorm() < reach2_) fn(j, q + (j - first));
+      }
+    } else {
       for (std::uint32_t j = first; j < last; ++j)
-        if (j != i && !(wall_i && wall(j)) && (xi - x[j]).squaredNorm() < reach2_) fn(j, q + (j - first));
+        if (j != i && (xi - x[j]).squaredNorm() < reach2_) fn(j, q + (j - first));
     }
     q += last - first;
   });
