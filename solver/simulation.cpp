@@ -132,6 +132,9 @@ void Simulation<D>::evaluate_rates() {
                         (bed_walls && P_.phase[i] == Phase::SedimentStatic && P_.active[i]);
       if (!wall) return;
       const Tait& eos = materials_[P_.material[i]].eos;
+      // an idle wall (nothing moving listed) is at rest, p = 0 and rho_0, from the last
+      // evaluation on: left as it is, not written again
+      if (!P_.active[i] && P_.p[i] == 0 && P_.rho[i] == eos.rho0()) return;
       // a static bed particle with nothing moving within its support keeps its own
       const Real fallback = P_.phase[i] == Phase::Boundary ? 0.0 : P_.p[i];
       P_.p[i] = P_.active[i] ? wall_pressure(i, P_, nlist_, kernel_, gravity_, fallback) : 0.0;

@@ -102,7 +102,11 @@ class WallFaces {
       near(i, [&](std::size_t) { ++count; });
       first_[i + 1] = count;
     });
-    for (std::size_t i = 0; i < n; ++i) first_[i + 1] += first_[i];
+    held_.clear();  // the particles with candidates, the only ones hold() looks at
+    for (std::size_t i = 0; i < n; ++i) {
+      if (first_[i + 1] > 0) held_.push_back(static_cast<std::uint32_t>(i));
+      first_[i + 1] += first_[i];
+    }
     face_.resize(first_[n]);
     for_each_particle(n, [&](std::size_t i) {
       std::uint32_t k = first_[i];
@@ -114,9 +118,10 @@ class WallFaces {
   // moved. Valid until the particles are next sorted or removed (find() again).
   std::size_t hold(Particles<D>& P, const Domain<D>& dom, Real dp) const {
     const bool track = !P.disp.empty();  // the bed's displacements (OptionalFields::bed_reference)
-    return reduce_sum<std::size_t>(P.size(), 0, [&](std::size_t i) -> std::size_t {
+    return reduce_sum<std::size_t>(held_.size(), 0, [&](std::size_t h) -> std::size_t {
+      const std::size_t i = held_[h];
       const std::uint32_t begin = first_[i], end = first_[i + 1];
-      if (begin == end || !moves(P.phase[i])) return 0;  // (a particle deposited since the search)
+      if (!moves(P.phase[i])) return 0;  // (a particle deposited since the search)
       bool moved = false;
       for (int sweep = 0; sweep < 2; ++sweep) {  // the second: a concave corner's other face
         Real best = std::numeric_limits<Real>::infinity(), depth = 0;
@@ -150,6 +155,7 @@ class WallFaces {
  private:
   std::vector<std::uint32_t> first_;  // particle i's face particles: face_[first_[i] .. first_[i + 1])
   std::vector<std::uint32_t> face_;
+  std::vector<std::uint32_t> held_;   // the particles with face particles near, by index
 };
 
 }  // namespace df

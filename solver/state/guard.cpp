@@ -16,6 +16,9 @@ std::string guard_violation(const GuardConfig& g, const Particles<D>& P, const s
   const Real speed2 = std::pow(g.speed_factor * expected_max_speed, 2);
   enum Why : int { None = 0, NonFinite, Density, Speed };
   const auto why = [&](std::size_t i) -> int {
+    // a wall or static bed far from anything moving (Particles::active) holds the state its
+    // last evaluation gave it, checked then: nothing of it changes while it is idle
+    if (!P.active.empty() && !P.active[i] && !moves(P.phase[i])) return None;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.rho[i]) || !std::isfinite(P.p[i]))
       return NonFinite;
     if (std::abs(P.rho[i] / materials[P.material[i]].eos.rho0() - 1) > g.density_band) return Density;
