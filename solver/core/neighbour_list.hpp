@@ -213,8 +213,7 @@ class NeighbourList {
     });
   }
 
-  // walk: whether candidate j of i's walk is one a list would hold (not i, and for a wall
-  // not a wall)
+  // walk: whether candidate j of i's walk is one a list would hold (not i; a wall no wall)
   bool listable(std::uint32_t j, std::size_t i, bool wall_i) const {
     return (j != i) & (!wall_i || (kind_[j] & kWall) == 0);
   }
@@ -277,8 +276,7 @@ class NeighbourList {
   }
 
   // fn(j, q) for each j that i's list holds at the build (within the reach, not i, for a
-  // wall not a wall), q its place in i's walk: the lists' entries, the cells' mask bits;
-  // others[k] counts the non-walls among the first k particles, nonwall lists them
+  // wall not a wall), q its place in i's walk; others[k]: non-walls among the first k
   template <class Wall, class Fn>
   void for_each_listed_at_build(std::size_t i, const std::vector<Vec<D>>& x, Wall& wall,
                                 const std::vector<std::uint32_t>& others, const std::vector<std::uint32_t>& nonwall,
