@@ -1,8 +1,9 @@
 // The force pass of the step: continuity (1.1) with density diffusion and the momentum
 // equation (1.2), gathered per particle: its neighbours taken as a batch, the arithmetic
 // every pair needs done in vectorised loops (physics/force_pairs.hpp), then summed in the
-// neighbours' order. The viscous term and the artificial viscosity are chosen once per
-// pass (one std::visit outside the loop) and fixed at compile time inside it.
+// neighbours' order. The viscous term and the artificial viscosity
+// are chosen once per pass (one std::visit outside the loop) and fixed at compile time
+// inside it.
 #pragma once
 
 #include "config/case_config.hpp"
@@ -120,14 +121,6 @@ struct PassConstants {
     return in;
   }
 };
-// An idle particle's rates, zero: written only where not (an idle wall's are, after one pass)
-template <int D>
-inline void clear_rates(Particles<D>& P, std::size_t i) {
-  if (P.drho[i] != 0) P.drho[i] = 0;
-  if (P.signal[i] != 0) P.signal[i] = 0;
-  if (!P.acc[i].isZero(0)) P.acc[i].setZero();
-}
-
 }  // namespace detail
 
 template <int D>
@@ -172,7 +165,9 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
           std::vector<Vec<D>>* bed_force = set.bed_force;
           if (bed_force) (*bed_force)[i].setZero();
           if (pass.idle(P, i) || (!density && !mobile_i && !gradient)) {
-            detail::clear_rates(P, i);
+            P.drho[i] = 0;
+            P.acc[i].setZero();
+            P.signal[i] = 0;
             return;
           }
 
@@ -331,7 +326,7 @@ void density_rate_pass(Particles<D>& P, const NeighbourList<D>& nlist, const Wen
   const detail::PassConstants<D> pass(num, kernel, eta2, g, domain);
   for_each_particle_balanced(nlist.ranges(), P.size(), [&](std::size_t i) {
     if (pass.idle(P, i)) {
-      if (P.drho[i] != 0) P.drho[i] = 0;  // (as clear_rates)
+      P.drho[i] = 0;
       return;
     }
     static thread_local NeighbourBatch<D> batch;
