@@ -61,7 +61,7 @@ class Simulation final : public Solver {
   // removed particles or moved one half the skin since the last build, so the lists
   // are valid whenever step() returns.
   void rebuild_neighbours();
-  void find_wall_faces();  // after a build or a phase change (walls.impermeable)
+  void find_wall_faces();  // after a build (walls.impermeable)
 
   // the stages of step(), in order
   void advance_verlet();
