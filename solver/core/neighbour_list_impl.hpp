@@ -21,7 +21,7 @@ template <class Wall>
 void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall) {
   const std::size_t n = x.size();
   std::vector<std::uint32_t> others(n + 1);  // others[k]: non-wall particles among the first k
-  std::vector<std::uint32_t> nonwall;         // the non-wall particles, by index
+  std::vector<std::uint32_t> nonwall;        // the non-wall particles, by index
   others[0] = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const bool w = wall(i);

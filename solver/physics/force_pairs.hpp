@@ -339,7 +339,8 @@ void density_pairs(const Particles<D>& P, const NeighbourBatch<D>& b, const Forc
 // inlined: g++ 12 stopped inlining it into the force pass's loop when code elsewhere in
 // simulation.cpp grew (2026-12-25: the 2-D dam break took 1.12 times the instructions)
 template <int D>
-[[gnu::always_inline]] inline void add_density_rate(Real& drho, const ForcePairs<D>& pairs, std::size_t k, bool diffuses) {
+[[gnu::always_inline]] inline void add_density_rate(Real& drho, const ForcePairs<D>& pairs, std::size_t k,
+                                                    bool diffuses) {
   drho += pairs.continuity[k];
   if (diffuses && pairs.phase[k] != Phase::Boundary && pairs.same_material[k]) drho += pairs.diffusion[k];
 }

@@ -76,9 +76,9 @@ inline bool in_face_cell(const Vec<D>& r, const Vec<D>& w, Real dp, Real& across
 template <int D>
 class WallFaces {
  public:
-  // After a neighbour build: for each moving particle, and each static bed particle (which
-  // may be mobilised before the next build, where it stands now), the face particles within `reach`
-  // of it, in the neighbour order. A particle inside a face cell is within 0.96 dp of its
+  // After a neighbour build: for each moving particle, and each static bed particle (a
+  // phase change may mobilise it before the next build, where it stands now), the face
+  // particles within `reach` of it, in the neighbour order. A particle inside a face cell is within 0.96 dp of its
   // particle (|w| <= 0.625 dp, 0.51 dp across), and no particle moves more than half the
   // lists' skin between builds, so reach = dp + skin finds every cell it can enter.
   // (The listed neighbours are looked at by their state first, and only the face
