@@ -91,8 +91,8 @@ void Simulation<D>::step() {
     info_.held = wall_faces_.hold(P_, grid_.domain(), cfg_.dp);
     counters_.held += info_.held;
   }
-  if (cfg_.phase_change.enabled) change_phase();  // static <-> mobile sediment (3.1); the faces
-                                                   // know the static bed's candidates already
+  // static <-> mobile sediment (3.1); the faces' candidates of the static bed were found at the build
+  if (cfg_.phase_change.enabled) change_phase();
   const bool removed = remove_escaped();          // particles that left the domain
   update_pressure();                              // Tait (1.4) for the new densities
   if (pore_pressure_) pore_pressure_pass(P_, materials_, grid_.domain(), cfg_.dp, info_.dt, depth_);  // sigma', m

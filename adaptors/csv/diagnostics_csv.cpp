@@ -49,32 +49,37 @@ DiagnosticsCsv::DiagnosticsCsv(std::filesystem::path file, std::optional<double>
   out_ << std::setprecision(10);
 }
 
-void DiagnosticsCsv::write(const StateView& s) {
-  std::string header = "time,step,dt";
-  if (!header_ || !kept_.empty())
-    for (const auto& n : s.diagnostics.names) header += ',' + n;
-  if (!kept_.empty() && kept_.front() != header) {  // other columns than the file's: rewrite its rows
-    const std::vector<std::string> old = split(kept_.front()), now = split(header);
-    out_.close();
-    out_.open(path_, std::ios::trunc);
-    out_ << header << '\n';
-    for (std::size_t r = 1; r < kept_.size(); ++r) {
-      const std::vector<std::string> cells = split(kept_[r]);
-      for (std::size_t c = 0; c < now.size(); ++c) {
-        if (c) out_ << ',';
-        for (std::size_t k = 0; k < old.size() && k < cells.size(); ++k)
-          if (old[k] == now[c]) {
-            out_ << cells[k];
-            break;
-          }
-      }
-      out_ << '\n';
+// The kept rows under `header`, each cell under the column of its name in the file's
+// header (the first of that name), empty where the file had none.
+void DiagnosticsCsv::rewrite_kept(const std::string& header) {
+  const std::vector<std::string> old = split(kept_.front()), now = split(header);
+  std::vector<std::size_t> from(now.size(), old.size());  // old.size(): no such column
+  for (std::size_t c = 0; c < now.size(); ++c)
+    for (std::size_t k = 0; k < old.size() && from[c] == old.size(); ++k)
+      if (old[k] == now[c]) from[c] = k;
+  out_.close();
+  out_.open(path_, std::ios::trunc);
+  out_ << header << '\n';
+  for (std::size_t r = 1; r < kept_.size(); ++r) {
+    const std::vector<std::string> cells = split(kept_[r]);
+    for (std::size_t c = 0; c < now.size(); ++c) {
+      if (c) out_ << ',';
+      if (from[c] < cells.size()) out_ << cells[from[c]];
     }
-    out_ << std::setprecision(10);
+    out_ << '\n';
   }
-  kept_.clear();
-  if (!header_) {
-    out_ << header << '\n';
+  out_ << std::setprecision(10);
+}
+
+void DiagnosticsCsv::write(const StateView& s) {
+  if (!header_ || !kept_.empty()) {  // the first row: the header, and a restart's rows under it
+    std::string header = "time,step,dt";
+    for (const auto& n : s.diagnostics.names) header += ',' + n;
+    if (!kept_.empty() && kept_.front() != header)
+      rewrite_kept(header);  // other columns than the file's
+    else if (!header_)
+      out_ << header << '\n';
+    kept_.clear();
     header_ = true;
   }
   out_ << s.time << ',' << s.step << ',' << s.dt;

@@ -25,6 +25,7 @@ class DiagnosticsCsv final : public OutputSink {
   std::filesystem::path path_;
   std::ofstream out_;
   bool header_ = false;
+  void rewrite_kept(const std::string& header);
   std::vector<std::string> kept_;  // a restart's kept header and rows, until the first write
 };
 

@@ -21,13 +21,8 @@ template <class Wall>
 void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>& x, Wall&& wall) {
   const std::size_t n = x.size();
   std::vector<std::uint32_t> others(n + 1);  // others[k]: non-wall particles among the first k
-  std::vector<std::uint32_t> nonwall;        // the non-wall particles, by index
   others[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool w = wall(i);
-    others[i + 1] = others[i] + (w ? 0u : 1u);
-    if (!w) nonwall.push_back(static_cast<std::uint32_t>(i));
-  }
+  for (std::size_t i = 0; i < n; ++i) others[i + 1] = others[i] + (wall(i) ? 0u : 1u);
   const auto only_walls_around = [&](std::size_t i) {
     std::uint32_t count = 0;
     grid.for_each_neighbour_range(grid.cell_of(x[i]),
@@ -52,6 +47,10 @@ void NeighbourList<D>::build(const CellGrid<D>& grid, const std::vector<Vec<D>>&
     others_.swap(others);  // a wall's visit skips the cells that hold only walls
     return;
   }
+  std::vector<std::uint32_t> nonwall;  // the non-wall particles, by index: what a wall's walk tests
+  nonwall.reserve(others[n]);
+  for (std::size_t i = 0; i < n; ++i)
+    if (others[i + 1] != others[i]) nonwall.push_back(static_cast<std::uint32_t>(i));
   if (search_ == NeighbourSearch::Cells) {  // a bit for each particle of the walk that a list would hold
     mask_begin_.resize(n + 1);
     std::vector<std::uint32_t>& words = mask_begin_;  // first the word count of each particle
