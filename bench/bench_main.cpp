@@ -2,16 +2,21 @@
 // Builds the case, runs S steps (after one warm-up step) and prints one line:
 // particles (fluid + boundary), steps, wall time, particle-steps per second,
 // microseconds per particle-step, peak memory and bytes per particle (and the set-up's
-// peak alone, before the first step). No output is
-// written; the set-up is not timed.
+// peak alone, before the first step), and the moving particles (fluid and mobilised
+// sediment, at the end) with the microseconds per moving particle-step: the cost of a
+// case with few walls against one with many. No output is written; the set-up is not
+// timed.
 #include "app_settings.hpp"
 #include "core/parallel.hpp"
+#include "core/state_view.hpp"
+#include "core/types.hpp"
 #include "run/solver.hpp"
 #include "yaml/case_error.hpp"
 
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -49,7 +54,8 @@ int main(int argc, char** argv) {
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     const double setup_peak = static_cast<double>(ru.ru_maxrss) * 1024.0;  // the set-up's high-water mark
-    solver->step();  // warm-up: first touch of every array
+    // warm-up: first touch of every array
+    solver->step();
     const auto t0 = std::chrono::steady_clock::now();
     for (long s = 0; s < steps; ++s) solver->step();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -57,11 +63,22 @@ int main(int argc, char** argv) {
     const double peak = static_cast<double>(ru.ru_maxrss) * 1024.0;
     const double n = static_cast<double>(solver->particle_count());
     const double ps = n * static_cast<double>(steps) / wall;
+    double moving = 0;  // fluid and mobilised sediment (the view's "state" is the phase)
+    const df::StateView view = solver->view();
+    if (const df::FieldView* state = view.find("state")) {
+      const auto* phase = static_cast<const std::uint8_t*>(state->data);
+      for (std::size_t i = 0; i < view.count; ++i) {
+        const auto ph = static_cast<df::Phase>(phase[i]);
+        moving += ph == df::Phase::Fluid || ph == df::Phase::SedimentMobile;
+      }
+    }
     std::printf(
         "%-20s %dD dp=%-8g threads=%d particles=%-8.0f steps=%-5ld wall=%7.2fs  %6.3f Mparticle-steps/s  "
-        "%7.3f us/particle-step  peak=%7.1f MiB  %5.0f B/particle  set-up=%5.0f B/particle\n",
+        "%7.3f us/particle-step  peak=%7.1f MiB  %5.0f B/particle  set-up=%5.0f B/particle  moving=%-8.0f "
+        "%7.3f us/moving-particle-step\n",
         cfg.name.c_str(), cfg.dimension, cfg.dp, df::max_threads(), n, steps, wall, ps / 1e6, 1e6 / ps,
-        peak / (1024.0 * 1024.0), peak / n, setup_peak / n);
+        peak / (1024.0 * 1024.0), peak / n, setup_peak / n, moving,
+        moving > 0 ? 1e6 * wall / (moving * static_cast<double>(steps)) : 0.0);
   } catch (const df::CaseError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

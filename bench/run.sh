@@ -71,13 +71,16 @@ for line in open(sys.argv[1]):
     key = (name, f['dp'], f['threads'])
     rate = float(re.search(r'([0-9.]+) Mparticle-steps/s', line).group(1))
     peak = float(re.search(r'peak=\s*([0-9.]+) MiB', line).group(1))
-    rows.setdefault(key, {'n': int(float(f['particles'])), 'steps': f['steps'], 'rates': [], 'peak': peak})
+    rows.setdefault(key, {'n': int(float(f['particles'])), 'steps': f['steps'], 'rates': [], 'peak': peak, 'moving': []})
     rows[key]['rates'].append(rate)
-print(f"{'case':45} {'dp':>8} {'thr':>3} {'particles':>9} {'steps':>5} {'Mp-steps/s':>10} {'us/p-step':>9} {'spread':>7} {'MiB':>7} {'B/part':>6}")
+    rows[key]['moving'].append(float(re.search(r'([0-9.]+) us/moving-particle-step', line).group(1)))
+# us/moving: per step of a moving particle (fluid, mobilised sediment): a tank's walls cost
+# little, and the small cases are mostly walls
+print(f"{'case':45} {'dp':>8} {'thr':>3} {'particles':>9} {'steps':>5} {'Mp-steps/s':>10} {'us/p-step':>9} {'spread':>7} {'MiB':>7} {'B/part':>6} {'us/moving':>9}")
 for (name, dp, t), r in rows.items():
     m = statistics.median(r['rates'])
     spread = (max(r['rates']) - min(r['rates'])) / m
-    print(f"{name:45} {dp:>8} {t:>3} {r['n']:>9} {r['steps']:>5} {m:>10.3f} {1/m:>9.3f} {100*spread:>6.0f}% {r['peak']:>7.1f} {r['peak']*2**20/r['n']:>6.0f}")
+    print(f"{name:45} {dp:>8} {t:>3} {r['n']:>9} {r['steps']:>5} {m:>10.3f} {1/m:>9.3f} {100*spread:>6.0f}% {r['peak']:>7.1f} {r['peak']*2**20/r['n']:>6.0f} {statistics.median(r['moving']):>9.3f}")
 # the viscoplastic step over the Newtonian one, per particle-step (medians): against the
 # same particles with Newtonian materials, and against the dam break of about that count
 us = {(name, t): 1 / statistics.median(r['rates']) for (name, dp, t), r in rows.items()}
