@@ -5,8 +5,8 @@ evolving pore pressure, erosion at Iverson's (2012) rate, the paper's softening 
 Checked, the paper's findings (its Fig. 6 and section 4) that hold at this resolution:
   - the front over the wet bed is ahead of the rigid-bed front, which is ahead of the
     dry-bed front (the dry bed drains the flow's base: docs/model.md, "Over a bed that
-    drains"; the dry-rigid margin is 3.9 m here, 2.8 m at dp 0.05, and at dp 0.03 the dry
-    front is 0.3 m ahead: docs/validation.md, "Rigid, dry and wet beds");
+    drains"; with impermeable walls the dry front is 0.3 m behind at dp 0.05 and 3.3 m
+    behind at dp 0.02: docs/validation.md, "Rigid, dry and wet beds");
   - the dry bed is eroded over its first metres at most (less than 20 m; the paper: 6-15 m;
     the rate criterion erodes it by less than a millimetre);
   - the wet bed is entrained more than the dry bed (by the eroded surfaces' volume, the
