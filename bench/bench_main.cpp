@@ -67,10 +67,7 @@ int main(int argc, char** argv) {
     const df::StateView view = solver->view();
     if (const df::FieldView* state = view.find("state")) {
       const auto* phase = static_cast<const std::uint8_t*>(state->data);
-      for (std::size_t i = 0; i < view.count; ++i) {
-        const auto ph = static_cast<df::Phase>(phase[i]);
-        moving += ph == df::Phase::Fluid || ph == df::Phase::SedimentMobile;
-      }
+      for (std::size_t i = 0; i < view.count; ++i) moving += df::moves(static_cast<df::Phase>(phase[i]));
     }
     std::printf(
         "%-20s %dD dp=%-8g threads=%d particles=%-8.0f steps=%-5ld wall=%7.2fs  %6.3f Mparticle-steps/s  "

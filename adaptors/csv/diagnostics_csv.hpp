@@ -22,10 +22,11 @@ class DiagnosticsCsv final : public OutputSink {
   void write(const StateView& state) override;
 
  private:
+  void rewrite_kept(const std::string& header);  // the kept rows under the run's header
+
   std::filesystem::path path_;
   std::ofstream out_;
   bool header_ = false;
-  void rewrite_kept(const std::string& header);
   std::vector<std::string> kept_;  // a restart's kept header and rows, until the first write
 };
 

@@ -1,9 +1,8 @@
 // The force pass of the step: continuity (1.1) with density diffusion and the momentum
 // equation (1.2), gathered per particle: its neighbours taken as a batch, the arithmetic
 // every pair needs done in vectorised loops (physics/force_pairs.hpp), then summed in the
-// neighbours' order. The viscous term and the artificial viscosity
-// are chosen once per pass (one std::visit outside the loop) and fixed at compile time
-// inside it.
+// neighbours' order. The viscous term and the artificial viscosity are chosen once per
+// pass (one std::visit outside the loop) and fixed at compile time inside it.
 #pragma once
 
 #include "config/case_config.hpp"

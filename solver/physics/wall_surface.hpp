@@ -76,11 +76,12 @@ inline bool in_face_cell(const Vec<D>& r, const Vec<D>& w, Real dp, Real& across
 template <int D>
 class WallFaces {
  public:
-  // After a neighbour build: for each moving particle, and each static bed particle (a
-  // phase change may mobilise it before the next build, where it stands now), the face
-  // particles within `reach` of it, in the neighbour order. A particle inside a face cell is within 0.96 dp of its
-  // particle (|w| <= 0.625 dp, 0.51 dp across), and no particle moves more than half the
-  // lists' skin between builds, so reach = dp + skin finds every cell it can enter.
+  // After a neighbour build: for each particle but the walls (moving particles, and the
+  // static bed, which a phase change may mobilise before the next build, where it stands
+  // now), the face particles within `reach` of it, in the neighbour order. A particle
+  // inside a face cell is within 0.96 dp of its particle (|w| <= 0.625 dp, 0.51 dp
+  // across), and no particle moves more than half the lists' skin between builds, so
+  // reach = dp + skin finds every cell it can enter.
   // (The listed neighbours are looked at by their state first, and only the face
   // particles' distances computed: most of a moving particle's neighbours are not walls.)
   template <class Neighbours>
@@ -89,7 +90,7 @@ class WallFaces {
     const Real reach2 = reach * reach;
     first_.assign(n + 1, 0);
     const auto near = [&](std::size_t i, auto&& take) {
-      if (!moves(P.phase[i]) && P.phase[i] != Phase::SedimentStatic) return;
+      if (P.phase[i] == Phase::Boundary) return;
       const Vec<D> xi = P.x[i];
       nlist.any_listed(i, [&](std::size_t j) {
         if (P.phase[j] == Phase::Boundary && P.wall_surface[j].squaredNorm() > 0 &&
