@@ -58,8 +58,10 @@ diagnostics:
   front_depth: 0.01                      # front_h_x: the front by thickness (1 cm over the 1 m window, as the arrivals)
   bed_cell: 0.5
 geometry:
+  # the side walls (3-D) smooth: free slip, as D-Claw's and the 2-D slice's flume, whose
+  # bed alone is rough (docs/model.md, "Walls")
   - flume: {upstream: -4.8, bend: 78, radius: 10, slope: 31, end_slope: 2.5, runout: 15,
-            width: 2.0, wall_height: 1.6, layers: 3}
+            width: 2.0, wall_height: 1.6, layers: 3, side_walls: smooth}
   # the hopper's back wall and the headgate (vertical in true coordinates)
   - wall: {from: [-4.7, 0], to: [-3.534, 1.866], side: left, layers: 3, width: [-1.0, 1.0]}
   - wall:

@@ -56,7 +56,7 @@ PrimitiveConfig read_primitive(const YAML::Node& node, std::size_t index, const 
   p.kind = prim.choice<ParticleKind>("kind", kKinds, walls ? std::optional(ParticleKind::Boundary) : std::nullopt);
   if (walls && p.kind != ParticleKind::Boundary)
     prim.fail("kind", "a " + p.shape_key + " is made of boundary particles");
-  p.shape = entry->read(shape, {dim});
+  p.shape = entry->read(shape, {dim, c.walls.slip == WallSlip::Coulomb});
   shape.finish();
 
   if (p.kind == ParticleKind::Boundary) {

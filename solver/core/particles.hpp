@@ -31,6 +31,7 @@ struct OptionalFields {
   bool bed_reference = true;  // bed sediment: initial_position, displacement (erosion)
   bool lagged_rheology = true;  // numerics.rheology_update: lagged: lagged_mu_eff, lagged_lambda
   bool wall_surface = true;     // walls.impermeable and a wall shape that knows its faces
+  bool smooth_wall = true;      // some wall particle is of a smooth surface (side_walls: smooth)
 };
 
 template <int D>
@@ -61,6 +62,8 @@ struct Particles {
   // a wall particle next to its shape's wetted face: the vector to the face, along its
   // outward normal; zero for every other particle (physics/wall_surface.hpp)
   std::vector<Vec<D>> wall_surface;
+  // 1: a wall particle of a smooth surface, free slip under walls.slip: coulomb (Seed::smooth)
+  std::vector<std::uint8_t> smooth_wall;
 
   // ---- derived every step -------------------------------------------------------
   std::vector<Real> p;                // pressure, Tait EOS (1.4)
@@ -140,6 +143,7 @@ struct Particles {
       lambda_lag.push_back(0);
     }
     if (optional.wall_surface) wall_surface.push_back(Vec<D>::Zero());
+    if (optional.smooth_wall) smooth_wall.push_back(0);
   }
 
   // Room for n particles in the state fields the run keeps (the set-up's, made once).
@@ -192,6 +196,7 @@ struct Particles {
     if (name == "initial_position" || name == "displacement") return optional.bed_reference;
     if (name == "lagged_mu_eff" || name == "lagged_lambda") return optional.lagged_rheology;
     if (name == "wall_surface") return optional.wall_surface;
+    if (name == "smooth_wall") return optional.smooth_wall;
     return true;
   }
 
@@ -226,6 +231,7 @@ struct Particles {
     f("lagged_mu_eff", self.mu_lag);
     f("lagged_lambda", self.lambda_lag);
     f("wall_surface", self.wall_surface);
+    f("smooth_wall", self.smooth_wall);
   }
 
   template <class T>

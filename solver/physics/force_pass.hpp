@@ -138,6 +138,8 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
   const BasalFriction& friction = set.friction;
   const bool wall_velocity = !friction.on && !P.v_wall.empty();  // walls show P.v_wall in the viscous term
   const bool lagged = set.debris_neighbours != nullptr;
+  // the wall particles of smooth surfaces (side_walls: smooth): free slip, no friction
+  const std::uint8_t* smooth_wall = P.smooth_wall.empty() ? nullptr : P.smooth_wall.data();
   const std::vector<Real>& mu_eff = lagged ? P.mu_lag : P.mu_eff;
   const std::vector<Real>& lambda = lagged ? P.lambda_lag : P.lambda;
   std::visit(
@@ -228,7 +230,10 @@ void force_pass(Particles<D>& P, const NeighbourList<D>& nlist, const WendlandC2
             const Real inv_rho_j = pairs.inv_rho[k];
             const bool coulomb_wall = friction.on && !mobile_j;
             if (coulomb_wall) {  // a free-slip wall or bed: its shear is the friction, below
-              (ph_j == Phase::Boundary ? wall : bed).add(m_j * inv_rho_j, grad, p_i, pairs.p[k]);
+              if (ph_j != Phase::Boundary)
+                bed.add(m_j * inv_rho_j, grad, p_i, pairs.p[k]);
+              else if (!(smooth_wall && smooth_wall[j]))  // a smooth wall's shear is nothing
+                wall.add(m_j * inv_rho_j, grad, p_i, pairs.p[k]);
             } else if constexpr (morris) {
               // (1.2), viscous term; a wall (boundary or static bed) mirrors mu_eff and shows
               // its no-slip velocity

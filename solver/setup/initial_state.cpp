@@ -147,6 +147,11 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
       if (cfg.geometry[k].kind == ParticleKind::Boundary)
         for (const auto& s : seeds[k]) faces = faces || s.has_surface();
   st.particles.optional.wall_surface = faces;
+  bool smooth = false;  // some wall particle is of a smooth surface
+  for (std::size_t k = 0; k < seeds.size() && !smooth; ++k)
+    if (cfg.geometry[k].kind == ParticleKind::Boundary)
+      for (const auto& s : seeds[k]) smooth = smooth || s.smooth;
+  st.particles.optional.smooth_wall = smooth;
   st.particles.reserve(total);
   std::vector<std::uint16_t> region;
   region.reserve(total);
@@ -165,6 +170,7 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
                              static_cast<std::uint8_t>(prim.material), ph);
       if (gates) st.particles.release_time.back() = s.release;
       if (faces && ph == Phase::Boundary) st.particles.wall_surface.back() = to_vec<D>(s.surface);
+      if (smooth && ph == Phase::Boundary) st.particles.smooth_wall.back() = s.smooth ? 1 : 0;
       region.push_back(static_cast<std::uint16_t>(k));
     }
     std::vector<Seed>().swap(seeds[k]);
@@ -220,6 +226,7 @@ OptionalFields optional_fields(const CaseConfig& cfg) {
   f.bed_reference = std::any_of(cfg.geometry.begin(), cfg.geometry.end(),
                                 [](const PrimitiveConfig& g) { return g.kind == ParticleKind::Sediment; });
   f.wall_surface = cfg.walls.impermeable;  // and some wall knows its face (known once the seeds are made)
+  f.smooth_wall = cfg.walls.slip == WallSlip::Coulomb;  // and some wall is smooth (known once the seeds are made)
   // release_time: kept where some particle has a gate's time (known once the seeds are
   // made; an estimate counts it)
   return f;

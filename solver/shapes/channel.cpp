@@ -39,6 +39,7 @@ std::vector<Seed> ChannelShape::generate(const ShapeContext& c) const {
           if (end && (i == -1 || i == ax.n)) seed.surface = c.face_along(0, i < 0 ? 0.5 * ax.s : -0.5 * ax.s);
           if (side && (j == -1 || j == ay.n)) seed.surface = c.face_along(1, j < 0 ? 0.5 * ay.s : -0.5 * ay.s);
         }
+        seed.smooth = smooth_sides && side && !floor && !end;
         out.push_back(seed);
       }
   return out;
@@ -78,6 +79,7 @@ std::shared_ptr<const Shape> ChannelShape::read(YamlMap& shape, const ShapeReadC
       shape.real("wall_height", dim == 3 || any_end ? std::nullopt : std::optional<Real>(0.0), Range::positive());
   ch->width = dim == 3 ? width : 0.0;
   ch->wall_height = dim == 3 || any_end ? height : 0.0;
+  ch->smooth_sides = lattice::read_side_walls(shape, c);
   return ch;
 }
 

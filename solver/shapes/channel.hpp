@@ -13,6 +13,7 @@ struct ChannelShape final : Shape {
   int layers = 3;
   bool end_wall_upstream = false;
   bool end_wall_downstream = false;
+  bool smooth_sides = false;  // side_walls: smooth (3-D): the side walls take no friction
 
   std::vector<Seed> generate(const ShapeContext& c) const override;
   double count(const ShapeContext& c) const override;

@@ -65,6 +65,7 @@ std::vector<Seed> FlumeShape::generate(const ShapeContext& c) const {
           to_face[1] = j < 0 ? 0.5 * ay.s : -0.5 * ay.s;
         }
         seed.surface = c.place.direction(to_face);
+        seed.smooth = smooth_sides && side && !floor;
         out.push_back(seed);
       }
   }
@@ -98,6 +99,7 @@ std::shared_ptr<const Shape> FlumeShape::read(YamlMap& shape, const ShapeReadCon
   const Real height = shape.real("wall_height", dim == 3 ? std::nullopt : std::optional<Real>(0.0), Range::positive());
   p->width = dim == 3 ? width : 0.0;
   p->wall_height = dim == 3 ? height : 0.0;
+  p->smooth_sides = lattice::read_side_walls(shape, c);
   return p;
 }
 

@@ -1,6 +1,7 @@
 // flume: a floor along local x from `upstream` to `bend` at the frame's slope, then an
 // arc of `radius` turning it up to `end_slope` (degrees, true), then `runout` straight;
-// side walls `wall_height` high at |y| = width/2 in 3-D.
+// side walls `wall_height` high at |y| = width/2 in 3-D, rough (the walls' friction, as
+// the floor) or smooth (`side_walls: smooth`: free slip, pressure only).
 #pragma once
 
 #include "shapes/shape.hpp"
@@ -17,6 +18,7 @@ struct FlumeShape final : Shape {
   int layers = 3;
   Real width = 0;        // 3-D
   Real wall_height = 0;  // 3-D
+  bool smooth_sides = false;  // side_walls: smooth (3-D): the side walls take no friction
 
   std::vector<Seed> generate(const ShapeContext& c) const override;
   double count(const ShapeContext& c) const override;

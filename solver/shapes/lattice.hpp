@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/types.hpp"
+#include "shapes/shape.hpp"
 #include "yaml/case_error.hpp"
 #include "yaml/yaml_map.hpp"
 
@@ -59,5 +60,14 @@ inline void read_span(YamlMap& shape, const char* key, bool required, Real& lo, 
 }
 
 inline int read_layers(YamlMap& shape) { return shape.integer("layers", 3, Range::between(1, 20)); }
+
+// side_walls: rough (the default: the walls' friction, as the floor's) or smooth (free
+// slip: no friction with walls.slip: coulomb); true for smooth
+inline bool read_side_walls(YamlMap& shape, const ShapeReadContext& c) {
+  const bool smooth = shape.choice<bool>("side_walls", {{"rough", false}, {"smooth", true}}, false);
+  if (smooth && !c.coulomb_walls)
+    shape.fail("side_walls", "smooth needs walls.slip: coulomb (a no-slip wall has no friction to take away)");
+  return smooth;
+}
 
 }  // namespace df::lattice

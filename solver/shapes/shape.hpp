@@ -26,6 +26,9 @@ struct Seed {
   // face, along the face's outward normal (zero for every other particle); what keeps
   // moving particles out of the wall (physics/wall_surface.hpp)
   Vec3 surface{0, 0, 0};
+  // a wall particle of a smooth surface (a flume's or channel's side walls with side_walls:
+  // smooth): with walls.slip: coulomb it takes no friction, only pressure (free slip)
+  bool smooth = false;
   bool has_surface() const { return surface[0] != 0 || surface[1] != 0 || surface[2] != 0; }
 };
 
@@ -55,6 +58,7 @@ class Shape {
 
 struct ShapeReadContext {
   int dimension = 2;
+  bool coulomb_walls = false;  // walls.slip: coulomb (what a smooth wall's free slip needs)
 };
 
 // Whether a shape is a wall (boundary particles only: its entry's kind defaults to, and

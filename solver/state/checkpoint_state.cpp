@@ -41,10 +41,11 @@ const RawArray& required_array(const SolverState& s, const std::string& name) {
 
 // Arrays added after the format's first version, absent from older checkpoints: they
 // are 0 for every case that does not use them (the evolving pore pressure's sigma', m, chi, g;
-// the lagged rheology's, which a run that keeps them cannot take as 0: restore_state).
+// the lagged rheology's, which a run that keeps them cannot take as 0: restore_state; the
+// smooth walls' flags: an older checkpoint's walls are all rough, as its case's were).
 bool optional_array(const std::string& name) {
-  return name == "sigma_eff" || name == "solid_frac" || name == "coarse" || name == "sorting" || name == "lagged_mu_eff" ||
-         name == "lagged_lambda";
+  return name == "sigma_eff" || name == "solid_frac" || name == "coarse" || name == "sorting" ||
+         name == "lagged_mu_eff" || name == "lagged_lambda" || name == "smooth_wall";
 }
 
 }  // namespace

@@ -106,6 +106,19 @@ TEST(Restart, BitwiseEquivalentWithTheCellWalk) {
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.neighbour_search=cells"}, 3000);
 }
 
+TEST(Restart, BitwiseEquivalentWithSmoothSideWalls) {
+  // 3-D, the side walls' smooth flags a state array the restart carries
+  const std::string file = "tests/cases/coulomb_slide_channel_3d.yaml";
+  auto sim = make_solver(test::load_case(test::source_path(file)));
+  const SolverState state = sim->save_state();
+  std::size_t smooth = 0;
+  for (const auto& a : state.arrays)
+    if (a.name == "smooth_wall")
+      for (char b : a.bytes) smooth += b != 0;
+  EXPECT_GT(smooth, 0u);
+  restart_matches(file, {}, 400);
+}
+
 TEST(Restart, BitwiseEquivalentWithThePlainWalk) {
   // no lists, no masks: the walk's cells and wall flags are rebuilt from the build positions
   restart_matches("cases/usgs_gate_release.yaml", {"dp=0.2", "numerics.neighbour_search=walk"}, 3000);
