@@ -144,7 +144,7 @@ TEST(BasalFriction, RougherBedHoldsTheLayer) {
 
 // The same layer in a channel 0.2 m wide (tests/cases/coulomb_slide_channel_3d.yaml, 3-D,
 // dp 0.04): with smooth side walls (side_walls: smooth) they take no friction and the
-// layer slides at the unbounded bed's a (tolerance 3 %, as above; measured +0.5 %); with
+// layer slides at the unbounded bed's a (tolerance 3 %, as above; measured +0.4 %); with
 // rough ones (the walls' friction) they brake it. The hand estimate with the layer's
 // hydrostatic lateral pressure is (1 + h/w) = 2 times the floor's friction, which would
 // hold it; the model slides at about a quarter of a t (0.24 m/s at 0.5 s: where floor and
