@@ -141,16 +141,16 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
     for (const auto& s : region_seeds) gates = gates || s.release < std::numeric_limits<Real>::infinity();
   }
   st.particles.optional.release_time = gates;  // some gate
-  bool faces = false;  // some wall particle knows its face
-  if (cfg.walls.impermeable)
-    for (std::size_t k = 0; k < seeds.size() && !faces; ++k)
-      if (cfg.geometry[k].kind == ParticleKind::Boundary)
-        for (const auto& s : seeds[k]) faces = faces || s.has_surface();
-  st.particles.optional.wall_surface = faces;
-  bool smooth = false;  // some wall particle is of a smooth surface
-  for (std::size_t k = 0; k < seeds.size() && !smooth; ++k)
+  // some wall particle knows its face (walls.impermeable); is of a smooth surface
+  bool faces = false, smooth = false;
+  for (std::size_t k = 0; k < seeds.size(); ++k)
     if (cfg.geometry[k].kind == ParticleKind::Boundary)
-      for (const auto& s : seeds[k]) smooth = smooth || s.smooth;
+      for (const auto& s : seeds[k]) {
+        faces = faces || s.has_surface();
+        smooth = smooth || s.smooth;
+      }
+  faces = faces && cfg.walls.impermeable;
+  st.particles.optional.wall_surface = faces;
   st.particles.optional.smooth_wall = smooth;
   st.particles.reserve(total);
   std::vector<std::uint16_t> region;

@@ -41,11 +41,13 @@
 namespace df {
 namespace {
 
-// mass-weighted mean velocity along x (down the slope) of the fluid below y_max
-double mean_slide_speed(const Particles<2>& P, double y_max = 1e30) {
+// mass-weighted mean velocity along x (down the slope) of the fluid below y_max (the
+// bed-normal coordinate, the last)
+template <int D>
+double mean_slide_speed(const Particles<D>& P, double y_max = 1e30) {
   double mv = 0, m = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.phase[i] != Phase::Fluid || P.x[i][1] > y_max) continue;
+    if (P.phase[i] != Phase::Fluid || P.x[i][D - 1] > y_max) continue;
     mv += P.mass[i] * P.v[i][0];
     m += P.mass[i];
   }
@@ -54,7 +56,7 @@ double mean_slide_speed(const Particles<2>& P, double y_max = 1e30) {
 
 double expected_acceleration(const CaseConfig& cfg) {
   const double tan_phi = std::tan(cfg.walls.friction_angle * std::numbers::pi / 180.0);
-  return cfg.gravity[0] - std::abs(cfg.gravity[1]) * tan_phi;  // g sin - g cos tan
+  return cfg.gravity[0] - std::abs(cfg.gravity[cfg.dimension - 1]) * tan_phi;  // g sin - g cos tan
 }
 
 double slide(const std::string& dp, const std::string& phi, double* expected = nullptr, double* basal = nullptr,
@@ -156,18 +158,11 @@ double channel_slide(const std::string& side_walls, double* expected) {
                                          {"geometry.0.channel.side_walls=" + side_walls});
   Simulation<3> sim(cfg);
   test::run_until(sim, cfg.time.end);
-  const Particles<3>& P = sim.particles();
-  double mv = 0, m = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.phase[i] != Phase::Fluid) continue;
-    mv += P.mass[i] * P.v[i][0];
-    m += P.mass[i];
-  }
-  const double tan_phi = std::tan(cfg.walls.friction_angle * std::numbers::pi / 180.0);
-  *expected = (cfg.gravity[0] - std::abs(cfg.gravity[2]) * tan_phi) * sim.time();
+  const double u = mean_slide_speed(sim.particles());
+  *expected = expected_acceleration(cfg) * sim.time();
   std::printf("side walls %s: mean speed %.4f m/s at t = %.3f s (the floor's Coulomb alone: %.4f m/s)\n",
-              side_walls.c_str(), mv / m, sim.time(), *expected);
-  return mv / m;
+              side_walls.c_str(), u, sim.time(), *expected);
+  return u;
 }
 
 TEST(BasalFriction, SmoothSideWallsTakeNoFrictionRoughOnesBrake) {
