@@ -143,7 +143,12 @@ int run_case(const RunOptions& opt) {
              "-D, " + std::to_string(max_threads()) + " thread(s)");
     for (const auto& note : st.notes) log.line("  " + note);
     if (!opt.restart)
-      for (const auto& note : solver.setup_notes()) log.line("  " + note);
+      for (const auto& note : solver.setup_notes()) {
+        if (note.rfind("warning:", 0) == 0)
+          log.error("  " + note);
+        else
+          log.line("  " + note);
+      }
     log.line("  run directory: " + dir.string());
 
     VirtualDisplay display;  // outlives the driver and its Catalyst sink

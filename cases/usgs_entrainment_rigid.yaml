@@ -44,9 +44,11 @@ diagnostics:
   bed_cell: 0.5
 geometry:
   # the side walls (3-D) smooth: free slip, as D-Claw's and the 2-D slice's flume, whose
-  # bed alone is rough (docs/model.md, "Walls")
+  # bed alone is rough (docs/model.md, "Walls"); 1.9 m high, above the headgate's top
+  # (1.886 m) and the hopper's debris (1.63 m), which spilled over 1.6 m walls in 3-D and
+  # ran inside them (docs/validation.md, "The gate release in 3-D")
   - flume: {upstream: -4.8, bend: 78, radius: 10, slope: 31, end_slope: 2.5, runout: 15,
-            width: 2.0, wall_height: 1.6, layers: 3, side_walls: smooth}
+            width: 2.0, wall_height: 1.9, layers: 3, side_walls: smooth}
   # the hopper's back wall and the headgate (vertical in true coordinates)
   - wall: {from: [-4.7, 0], to: [-3.534, 1.866], side: left, layers: 3, width: [-1.0, 1.0]}
   - wall:

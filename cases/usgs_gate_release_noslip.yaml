@@ -43,8 +43,9 @@ diagnostics:
   gauge_width: 1.0
   centre_half_width: 0.25
 geometry:
+  # side walls (3-D) 1.9 m high: above the headgate's top and the hopper's debris (1.63 m)
   - flume: {upstream: -4.8, bend: 78, radius: 10, slope: 31, end_slope: 2.5, runout: 15,
-            width: 2.0, wall_height: 1.6, layers: 3}
+            width: 2.0, wall_height: 1.9, layers: 3}
   # the hopper's back wall and the headgate (vertical in true coordinates)
   - wall: {from: [-4.7, 0], to: [-3.534, 1.866], side: left, layers: 3, width: [-1.0, 1.0]}
   - wall:

@@ -83,6 +83,36 @@ void perturb(Particles<D>& parts, const PerturbationConfig& pc, Real dp) {
   }
 }
 
+// Moving particles that start at or above the top of a shape's side walls (3-D): they can
+// spill over them and, outside, run down and along inside the walls' lattice, whose outer
+// faces keep nothing out (what the USGS hopper's debris did over 1.6 m walls:
+// docs/validation.md, "The gate release in 3-D"). One warning line per pair of entries.
+void warn_over_side_walls(const CaseConfig& cfg, const std::vector<std::vector<Seed>>& seeds, int dim, Real dp,
+                          std::vector<std::string>& notes) {
+  if (dim != 3) return;
+  for (std::size_t w = 0; w < seeds.size(); ++w) {
+    const PrimitiveConfig& wall = cfg.geometry[w];
+    if (wall.kind != ParticleKind::Boundary) continue;
+    const Placer local(wall.frame, dim);
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      if (cfg.geometry[k].kind == ParticleKind::Boundary) continue;
+      std::size_t n = 0;
+      Real most = std::numeric_limits<Real>::lowest();
+      for (const auto& s : seeds[k]) {
+        const Real over = wall.shape->above_side_walls(local.local(s.x)) + 0.5 * dp;  // the particle's top
+        if (over < -1e-9 * dp) continue;
+        ++n;
+        most = std::max(most, over);
+      }
+      if (n > 0)
+        notes.push_back("warning: " + std::to_string(n) + " particles of " + cfg.geometry[k].where +
+                        " start at or above the top of the side walls of " + wall.where + " (" +
+                        (most > 1e-9 * dp ? "up to " + format_number(most) + " m above it" : "at it") +
+                        "): they can spill over; raise wall_height");
+    }
+  }
+}
+
 }  // namespace
 
 template <int D>
@@ -149,6 +179,7 @@ InitialState<D> build_initial_state(const CaseConfig& cfg) {
         faces = faces || s.has_surface();
         smooth = smooth || s.smooth;
       }
+  warn_over_side_walls(cfg, seeds, D, dp, st.notes);
   faces = faces && cfg.walls.impermeable;
   st.particles.optional.wall_surface = faces;
   st.particles.optional.smooth_wall = smooth;

@@ -2,6 +2,9 @@
 
 #include "shapes/lattice.hpp"
 
+#include <cmath>
+#include <limits>
+
 namespace df {
 
 std::vector<Seed> ChannelShape::generate(const ShapeContext& c) const {
@@ -43,6 +46,12 @@ std::vector<Seed> ChannelShape::generate(const ShapeContext& c) const {
         out.push_back(seed);
       }
   return out;
+}
+
+Real ChannelShape::above_side_walls(const Vec3& l) const {
+  if (width <= 0 || wall_height <= 0 || l[0] < 0 || l[0] > length || std::abs(l[1]) >= 0.5 * width)
+    return std::numeric_limits<Real>::lowest();
+  return l[2] - wall_height;
 }
 
 double ChannelShape::count(const ShapeContext& c) const {

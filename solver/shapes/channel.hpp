@@ -17,6 +17,7 @@ struct ChannelShape final : Shape {
 
   std::vector<Seed> generate(const ShapeContext& c) const override;
   double count(const ShapeContext& c) const override;
+  Real above_side_walls(const Vec3& local) const override;  // over the straight part, x in [0, length]
   static std::shared_ptr<const Shape> read(YamlMap& shape, const ShapeReadContext& c);
 };
 

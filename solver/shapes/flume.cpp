@@ -2,6 +2,8 @@
 
 #include "shapes/lattice.hpp"
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace df {
@@ -70,6 +72,12 @@ std::vector<Seed> FlumeShape::generate(const ShapeContext& c) const {
       }
   }
   return out;
+}
+
+Real FlumeShape::above_side_walls(const Vec3& l) const {
+  if (wall_height <= 0 || l[0] < upstream || l[0] > bend || std::abs(l[1]) >= 0.5 * width)
+    return std::numeric_limits<Real>::lowest();
+  return l[2] - wall_height;
 }
 
 double FlumeShape::count(const ShapeContext& c) const {

@@ -22,6 +22,7 @@ struct FlumeShape final : Shape {
 
   std::vector<Seed> generate(const ShapeContext& c) const override;
   double count(const ShapeContext& c) const override;
+  Real above_side_walls(const Vec3& local) const override;  // over the straight part, x in [upstream, bend]
   static std::shared_ptr<const Shape> read(YamlMap& shape, const ShapeReadContext& c);
 };
 

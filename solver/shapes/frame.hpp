@@ -31,6 +31,16 @@ class Placer {
     if (dim_ == 3) g[1] += l[1];
     return g;
   }
+  // case -> local coordinates: the inverse of operator()
+  Vec3 local(const Vec3& g) const {
+    const int up = dim_ - 1;
+    const Real dx = g[0] - f_.origin[0], dz = g[up] - f_.origin[up];
+    Vec3 l{0, 0, 0};
+    l[0] = dx * c_ - dz * s_;
+    l[up] = dx * s_ + dz * c_;
+    if (dim_ == 3) l[1] = g[1] - f_.origin[1];
+    return l;
+  }
   // a local direction (not a point) in case coordinates: the rotation alone
   Vec3 direction(const Vec3& l) const {
     const int up = dim_ - 1;

@@ -54,6 +54,13 @@ class Shape {
   // How many particles generate() would make, without making them (a double: a mistaken
   // dp can ask for more than any integer holds). Throws as generate() does.
   virtual double count(const ShapeContext& c) const = 0;
+  // How far a point (local coordinates, 3-D) between the shape's side walls stands above
+  // their top; lowest() where no side walls stand on both sides of it. What the set-up
+  // warns of: debris that starts at their top can spill over them.
+  virtual Real above_side_walls(const Vec3& local) const {
+    (void)local;
+    return std::numeric_limits<Real>::lowest();
+  }
 };
 
 struct ShapeReadContext {

@@ -121,6 +121,29 @@ TEST(InitialState, HydrostaticDensityAndMass) {
   EXPECT_EQ(fluid, 100);
 }
 
+// The 3-D USGS hopper's debris (1.63 m deep) stood at the top of 1.6 m side walls and
+// spilled over them (docs/validation.md, "The gate release in 3-D"): the set-up warns of
+// it, naming both entries, and not for the case's 1.9 m walls.
+TEST(InitialState, WarnsOfDebrisAtTheTopOfTheSideWalls) {
+  const auto warnings = [](const std::string& height) {
+    std::vector<std::string> overrides{"dimension=3", "dp=0.2"};
+    if (!height.empty()) overrides.push_back("geometry.0.flume.wall_height=" + height);
+    std::vector<std::string> out;
+    for (const auto& note :
+         build_initial_state<3>(test::load_case(test::source_path("cases/usgs_gate_release.yaml"), overrides)).notes)
+      if (note.rfind("warning:", 0) == 0) out.push_back(note);
+    return out;
+  };
+  EXPECT_TRUE(warnings("").empty());
+  const auto low = warnings("1.6");  // the hopper's top particles' tops at 1.6 m (dp 0.2)
+  ASSERT_EQ(low.size(), 1u);
+  EXPECT_NE(low[0].find("particles of "), std::string::npos) << low[0];
+  EXPECT_NE(low[0].find("geometry[3]"), std::string::npos) << low[0];  // the debris
+  EXPECT_NE(low[0].find("side walls of "), std::string::npos) << low[0];
+  EXPECT_NE(low[0].find("geometry[0]"), std::string::npos) << low[0];  // the flume
+  EXPECT_TRUE(warnings("1.4").size() == 1u && warnings("1.7").empty());
+}
+
 TEST(InitialState, OverlappingRegionsAreAnError) {
   std::string text = kCase;
   text += "";
