@@ -66,6 +66,12 @@ TEST(Geometry, PolygonAndFrame) {
   const Vec3 up = frame_up(p.frame, 2);
   EXPECT_NEAR(up[0], 0.5, 1e-12);
   EXPECT_NEAR(up[1], std::cos(M_PI / 6), 1e-12);
+  // Placer::local undoes the placement (the set-up's side-wall check works in local axes)
+  for (int dim : {2, 3}) {
+    const Placer place(Frame{{0.3, -0.2, 1.1}, 30}, dim);
+    const Vec3 l = dim == 3 ? Vec3{0.7, 0.4, -0.25} : Vec3{0.7, -0.25, 0};  // 2-D: [x, z]
+    EXPECT_LT((place.local(place(l)) - l).norm(), 1e-12) << dim << "-D";
+  }
 }
 
 TEST(Geometry, ChannelFloorAndWalls) {
