@@ -70,7 +70,8 @@ TEST(Geometry, PolygonAndFrame) {
   for (int dim : {2, 3}) {
     const Placer place(Frame{{0.3, -0.2, 1.1}, 30}, dim);
     const Vec3 l = dim == 3 ? Vec3{0.7, 0.4, -0.25} : Vec3{0.7, -0.25, 0};  // 2-D: [x, z]
-    EXPECT_LT((place.local(place(l)) - l).norm(), 1e-12) << dim << "-D";
+    const Vec3 back = place.local(place(l));
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(back[a], l[a], 1e-12) << dim << "-D, component " << a;
   }
 }
 
