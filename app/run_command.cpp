@@ -143,12 +143,7 @@ int run_case(const RunOptions& opt) {
              "-D, " + std::to_string(max_threads()) + " thread(s)");
     for (const auto& note : st.notes) log.line("  " + note);
     if (!opt.restart)
-      for (const auto& note : solver.setup_notes()) {
-        if (note.rfind("warning:", 0) == 0)
-          log.error("  " + note);
-        else
-          log.line("  " + note);
-      }
+      for (const auto& note : solver.setup_notes()) log.note(note);
     log.line("  run directory: " + dir.string());
 
     VirtualDisplay display;  // outlives the driver and its Catalyst sink
@@ -226,12 +221,7 @@ int run_case(const RunOptions& opt) {
                fmt(100 * insitu.seconds() / std::max(wall, 1e-9), 3) + " % of the wall time; images and extracts in " +
                (dir / settings.insitu.output).string());
     if (insitu.end_notes) {
-      for (const auto& note : insitu.end_notes()) {
-        if (note.rfind("warning:", 0) == 0)
-          log.error("  " + note);
-        else
-          log.line("  " + note);
-      }
+      for (const auto& note : insitu.end_notes()) log.note(note);
       if (!insitu.end_notes().empty())
         log.line("  in situ at the end (movies, summary): " + fmt(insitu.end_seconds()) + " s");
     }

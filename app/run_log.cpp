@@ -15,6 +15,13 @@ void RunLog::error(const std::string& text) {
   file_only(text);
 }
 
+void RunLog::note(const std::string& text) {
+  if (text.rfind("warning:", 0) == 0)
+    error("  " + text);
+  else
+    line("  " + text);
+}
+
 void RunLog::file_only(const std::string& text) {
   if (file_.is_open()) file_ << text << '\n' << std::flush;
 }

@@ -16,6 +16,8 @@ class RunLog {
   void line(const std::string& text);
   // To standard error and the file.
   void error(const std::string& text);
+  // A note of set-up or in situ: an error() when it starts with "warning:", else a line().
+  void note(const std::string& text);
   // Only to the file (progress lines already shown in place on a terminal).
   void file_only(const std::string& text);
 

@@ -2,9 +2,6 @@
 
 #include "shapes/lattice.hpp"
 
-#include <cmath>
-#include <limits>
-
 namespace df {
 
 std::vector<Seed> ChannelShape::generate(const ShapeContext& c) const {
@@ -49,9 +46,7 @@ std::vector<Seed> ChannelShape::generate(const ShapeContext& c) const {
 }
 
 Real ChannelShape::above_side_walls(const Vec3& l) const {
-  if (width <= 0 || wall_height <= 0 || l[0] < 0 || l[0] > length || std::abs(l[1]) >= 0.5 * width)
-    return std::numeric_limits<Real>::lowest();
-  return l[2] - wall_height;
+  return above_side_walls_between(l, 0, length, width, wall_height);
 }
 
 double ChannelShape::count(const ShapeContext& c) const {

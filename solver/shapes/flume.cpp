@@ -2,8 +2,6 @@
 
 #include "shapes/lattice.hpp"
 
-#include <cmath>
-#include <limits>
 #include <numbers>
 
 namespace df {
@@ -75,9 +73,7 @@ std::vector<Seed> FlumeShape::generate(const ShapeContext& c) const {
 }
 
 Real FlumeShape::above_side_walls(const Vec3& l) const {
-  if (wall_height <= 0 || l[0] < upstream || l[0] > bend || std::abs(l[1]) >= 0.5 * width)
-    return std::numeric_limits<Real>::lowest();
-  return l[2] - wall_height;
+  return above_side_walls_between(l, upstream, bend, width, wall_height);
 }
 
 double FlumeShape::count(const ShapeContext& c) const {

@@ -10,6 +10,7 @@
 #include "shapes/frame.hpp"
 #include "yaml/yaml_map.hpp"
 
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -62,6 +63,14 @@ class Shape {
     return std::numeric_limits<Real>::lowest();
   }
 };
+
+// Shape::above_side_walls for side walls `height` high at |y| = width / 2 along local x in
+// [x0, x1] (a flume's straight part, a channel): none (lowest()) without them.
+inline Real above_side_walls_between(const Vec3& local, Real x0, Real x1, Real width, Real height) {
+  if (width <= 0 || height <= 0 || local[0] < x0 || local[0] > x1 || std::abs(local[1]) >= 0.5 * width)
+    return std::numeric_limits<Real>::lowest();
+  return local[2] - height;
+}
 
 struct ShapeReadContext {
   int dimension = 2;
